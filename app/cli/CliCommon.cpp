@@ -1,0 +1,71 @@
+#include "CliCommon.h"
+
+#include <QTextStream>
+#include <cmath>
+#include <cstdio>
+
+namespace turmell::cli {
+
+void printError(const QString& command, const QString& message) {
+  QString line = QStringLiteral("turmell-cli");
+  if (!command.isEmpty()) line += QLatin1Char(' ') + command;
+  line += QStringLiteral(": ") + message;
+  line.replace(QLatin1Char('\n'), QLatin1Char(' '));
+  const QByteArray bytes = line.toUtf8() + '\n';
+  std::fwrite(bytes.constData(), 1, static_cast<std::size_t>(bytes.size()), stderr);
+  std::fflush(stderr);
+}
+
+void printOut(const QByteArray& bytes) {
+  std::fwrite(bytes.constData(), 1, static_cast<std::size_t>(bytes.size()), stdout);
+  std::fflush(stdout);
+}
+
+void printOut(const QString& text) { printOut(text.toUtf8()); }
+
+std::optional<double> parseNumber(const QString& text) {
+  bool ok = false;
+  const double value = text.trimmed().toDouble(&ok);
+  if (!ok || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+std::optional<std::pair<double, double>> parseRange(const QString& text) {
+  // The first ':' not at position 0 separates MIN and MAX (MIN may be negative).
+  const qsizetype colon = text.indexOf(QLatin1Char(':'), 1);
+  if (colon < 0) return std::nullopt;
+  const auto lo = parseNumber(text.left(colon));
+  const auto hi = parseNumber(text.mid(colon + 1));
+  if (!lo || !hi || *lo > *hi) return std::nullopt;
+  return std::pair{*lo, *hi};
+}
+
+std::optional<int> parseOrExit(QCommandLineParser& parser, const QStringList& arguments,
+                               const QString& command) {
+  const QCommandLineOption help({QStringLiteral("h"), QStringLiteral("help")},
+                                QStringLiteral("Show this help."));
+  parser.addOption(help);
+  if (!parser.parse(arguments)) {
+    printError(command, parser.errorText() + QStringLiteral(" (see --help)"));
+    return kExitUsage;
+  }
+  if (parser.isSet(help)) {
+    QString text = parser.helpText();
+    // QCommandLineParser names the program by arguments[0]; show the real invocation.
+    text.replace(QStringLiteral("Usage: ") + arguments.first(),
+                 QStringLiteral("Usage: turmell-cli ") + command);
+    printOut(text);
+    return kExitOk;
+  }
+  return std::nullopt;
+}
+
+QJsonArray toJson(const Eigen::Vector3d& v) { return QJsonArray{v.x(), v.y(), v.z()}; }
+
+QJsonArray toJson(const Eigen::Matrix<double, 6, 1>& v) {
+  QJsonArray a;
+  for (int i = 0; i < 6; ++i) a.append(v[i]);
+  return a;
+}
+
+}  // namespace turmell::cli

@@ -1,0 +1,76 @@
+#include <QCoreApplication>
+#include <QStringList>
+#include <functional>
+#include <utility>
+
+#include "CliCommon.h"
+#include "Commands.h"
+#include "turmell/Version.h"
+
+namespace {
+
+struct Subcommand {
+  const char* name;
+  const char* summary;
+  std::function<int(const QStringList&)> run;
+};
+
+// Subcommands, in the order of the data path.
+const std::vector<Subcommand>& subcommands() {
+  static const std::vector<Subcommand> table{
+      {"fk", "forward kinematics of the ankle model at (θ1, θ2)", turmell::cli::runFk},
+      {"workspace", "maximal wire length per module over a (θ1, θ2) range",
+       turmell::cli::runWorkspace},
+  };
+  return table;
+}
+
+QString usage() {
+  QString text = QStringLiteral(
+      "Usage: turmell-cli <command> [options]\n"
+      "Scriptable interface to the Turmell-Meter software. Millimetres and degrees throughout.\n\n"
+      "Commands:\n");
+  for (const Subcommand& c : subcommands())
+    text += QStringLiteral("  %1%2\n")
+                .arg(QString::fromLatin1(c.name), -14)
+                .arg(QString::fromUtf8(c.summary));
+  text += QStringLiteral(
+      "\n'turmell-cli <command> --help' describes a command.\n"
+      "Exit codes: 0 success, 1 unusable input data, 2 usage error.\n");
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char* argv[]) {
+  QCoreApplication app(argc, argv);
+  QCoreApplication::setApplicationName(QStringLiteral("turmell-cli"));
+  QCoreApplication::setOrganizationName(QString::fromLatin1(turmell::kOrganizationName));
+  QCoreApplication::setApplicationVersion(QString::fromLatin1(turmell::kVersion));
+
+  const QStringList args = QCoreApplication::arguments();
+  if (args.size() < 2) {
+    turmell::cli::printError({}, QStringLiteral("no command given (see --help)"));
+    return turmell::cli::kExitUsage;
+  }
+  const QString first = args.at(1);
+  if (first == QLatin1String("--help") || first == QLatin1String("-h") ||
+      first == QLatin1String("help")) {
+    turmell::cli::printOut(usage());
+    return turmell::cli::kExitOk;
+  }
+  if (first == QLatin1String("--version") || first == QLatin1String("-v")) {
+    turmell::cli::printOut(
+        QStringLiteral("turmell-cli %1\n").arg(QString::fromLatin1(turmell::kVersion)));
+    return turmell::cli::kExitOk;
+  }
+  for (const Subcommand& c : subcommands()) {
+    if (first == QLatin1String(c.name)) {
+      QStringList rest = args.mid(2);
+      rest.prepend(first);
+      return c.run(rest);
+    }
+  }
+  turmell::cli::printError({}, QStringLiteral("unknown command \"%1\" (see --help)").arg(first));
+  return turmell::cli::kExitUsage;
+}

@@ -1,0 +1,4 @@
+target_sources(turmell_core PRIVATE
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/geometry/Units.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/geometry/Line.h
+  Line.cpp)

@@ -1,0 +1,9 @@
+target_sources(turmell_core PRIVATE
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/kinematics/Twist.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/kinematics/Anthropometry.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/kinematics/AnkleModel.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/kinematics/Workspace.h
+  Twist.cpp
+  Anthropometry.cpp
+  AnkleModel.cpp
+  Workspace.cpp)

@@ -1,0 +1,19 @@
+find_package(GTest 1.12 REQUIRED)
+include(TurmellTesting)
+
+add_subdirectory(support)
+
+# One folder per area; each adds its executables with turmell_add_test().
+set(TURMELL_TEST_AREAS
+  geometry kinematics protocol device acquisition analysis model storage report firmware cli ui
+  app)
+foreach(area IN LISTS TURMELL_TEST_AREAS)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
+    add_subdirectory(${area})
+  endif()
+endforeach()
+
+if(TURMELL_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()

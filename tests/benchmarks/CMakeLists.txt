@@ -1,0 +1,1 @@
+turmell_add_benchmark(kinematics_benchmarks SOURCES KinematicsBenchmark.cpp LIBS Turmell::core)

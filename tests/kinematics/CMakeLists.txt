@@ -1,0 +1,7 @@
+turmell_add_test(kinematics_tests
+  SOURCES
+    TwistTest.cpp
+    AnkleModelTest.cpp
+    AnthropometryTest.cpp
+    WorkspaceTest.cpp
+  LIBS Turmell::core)
