@@ -1,0 +1,49 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "turmell/analysis/Poses.h"
+#include "turmell/analysis/TwoAxisModel.h"
+#include "turmell/kinematics/Anthropometry.h"
+
+// A simulator of the two-axis ankle model for validation, demos and benchmarks: known axes,
+// coupled motion and Gaussian noise on every vertex coordinate. Deterministic for a given seed
+// on every platform (own normal deviates from a fixed-width Mersenne twister).
+namespace turmell::analysis {
+
+struct SimulationOptions {
+  kinematics::Anthropometry anthropometry;
+  // The model frame is translated (no rotation) so that the TC axis' sagittal point r1 lands
+  // here in the base frame, as in the authors' code.
+  Eigen::Vector3d tcSagittalPoint_mm{0.0, 0.0, -50.0};
+  int neutralSamples = 20;
+  int flexionSamples = 60;
+  int inversionSamples = 60;
+  double dorsiflexion_deg = 15.0;    // max θ1
+  double plantarflexion_deg = 25.0;  // max −θ1
+  double inversion_deg = 20.0;       // max θ2
+  double eversion_deg = 10.0;        // max −θ2
+  // Coupled motion: during flexion θ2 = −coupling·θ1/θ1max plus a wobble of a third of it, and
+  // during inversion θ1 likewise; degrees.
+  double coupling_deg = 3.0;
+  double noise_mm = 0.5;  // σ of the isotropic Gaussian noise on each coordinate
+  double outlierFraction = 0.0;
+  double outlierMagnitude_mm = 15.0;  // size of the displacement of an outlier's vertices
+  std::uint64_t seed = 1;
+};
+
+struct Simulation {
+  std::vector<LabelledPose> poses;              // neutral, then flexion, then inversion
+  std::vector<Eigen::Vector2d> trueAngles_deg;  // (θ1, θ2) of each pose
+  std::vector<bool> outlier;                    // which poses were corrupted
+  TwoAxisModel truth;                           // base frame
+};
+
+Simulation simulateTrials(const SimulationOptions& options);
+
+// The base-frame placement SimulationOptions describes.
+Eigen::Isometry3d simulationPlacement(const SimulationOptions& options);
+
+}  // namespace turmell::analysis

@@ -1,0 +1,309 @@
+#include <ceres/ceres.h>
+
+#include <Eigen/Dense>
+#include <QLoggingCategory>
+#include <cmath>
+#include <memory>
+#include <mutex>
+
+#include "analysis/AnalysisLog.h"
+#include "analysis/PoeSolver.h"
+
+namespace turmell::analysis::detail {
+namespace {
+
+// A line with four degrees of freedom: its direction on the unit sphere (a Ceres manifold) and
+// a point q = ref + a·e1 + b·e2 in the plane through `ref` normal to the starting direction.
+// Sliding the point along the line would be a gauge freedom; this chart removes it and stays
+// regular as long as the direction turns less than 90° from its start.
+struct AxisChart {
+  Eigen::Vector3d ref, e1, e2;
+
+  static AxisChart around(const geometry::Line& line) {
+    const Eigen::Vector3d w = line.direction.normalized();
+    const Eigen::Vector3d seed =
+        std::abs(w.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d e1 = (seed - w * w.dot(seed)).normalized();
+    return AxisChart{line.point_mm, e1, w.cross(e1)};
+  }
+  template <typename T>
+  void point(const T* ab, T* q) const {
+    for (int k = 0; k < 3; ++k) q[k] = T(ref[k]) + ab[0] * T(e1[k]) + ab[1] * T(e2[k]);
+  }
+};
+
+// out = q + R(w, angle)(x − q): rotation of x about the line through q along unit w (eq. 29).
+template <typename T>
+void rotateAbout(const T* w, const T* q, const T& angle, const T* x, T* out) {
+  const T v[3] = {x[0] - q[0], x[1] - q[1], x[2] - q[2]};
+  const T c = cos(angle);
+  const T s = sin(angle);
+  const T wxv[3] = {w[1] * v[2] - w[2] * v[1], w[2] * v[0] - w[0] * v[2],
+                    w[0] * v[1] - w[1] * v[0]};
+  const T wv = w[0] * v[0] + w[1] * v[1] + w[2] * v[2];
+  for (int k = 0; k < 3; ++k) out[k] = q[k] + v[k] * c + wxv[k] * s + w[k] * wv * (T(1) - c);
+}
+
+// One moving sample: the nine coordinates of A, B, C predicted by e^{ξ1θ1} e^{ξ2θ2} applied to
+// the neutral vertices, minus the observed ones. The residual is in mm (or whitened by the
+// sample's square-root information) so that least squares is maximum likelihood under Gaussian
+// vertex noise. Its parameters split into the sample's own θ (eliminated by the Schur
+// complement) and the shared axes and neutral vertices.
+struct MovingSampleResidual {
+  Eigen::Matrix<double, 9, 1> observed;
+  std::optional<Eigen::Matrix<double, 9, 9>> sqrtInformation;
+  AxisChart tc, st;
+
+  template <typename T>
+  bool operator()(const T* theta, const T* w1, const T* ab1, const T* w2, const T* ab2, const T* X0,
+                  T* residual) const {
+    T q1[3], q2[3];
+    tc.point(ab1, q1);
+    st.point(ab2, q2);
+    Eigen::Matrix<T, 9, 1> r;
+    for (int v = 0; v < 3; ++v) {
+      T u[3], p[3];
+      rotateAbout(w2, q2, theta[1], X0 + 3 * v, u);
+      rotateAbout(w1, q1, theta[0], u, p);
+      for (int k = 0; k < 3; ++k) r[3 * v + k] = p[k] - T(observed[3 * v + k]);
+    }
+    if (sqrtInformation) r = sqrtInformation->cast<T>() * r;
+    for (int i = 0; i < 9; ++i) residual[i] = r[i];
+    return true;
+  }
+};
+
+// A neutral sample observes the neutral vertices directly (θ1 = θ2 = 0).
+struct NeutralSampleResidual {
+  Eigen::Matrix<double, 9, 1> observed;
+  std::optional<Eigen::Matrix<double, 9, 9>> sqrtInformation;
+
+  template <typename T>
+  bool operator()(const T* X0, T* residual) const {
+    Eigen::Matrix<T, 9, 1> r;
+    for (int i = 0; i < 9; ++i) r[i] = X0[i] - T(observed[i]);
+    if (sqrtInformation) r = sqrtInformation->cast<T>() * r;
+    for (int i = 0; i < 9; ++i) residual[i] = r[i];
+    return true;
+  }
+};
+
+Eigen::Matrix<double, 9, 1> stack(const kinematics::PlatformPoints& p) {
+  Eigen::Matrix<double, 9, 1> v;
+  v << p.A, p.B, p.C;
+  return v;
+}
+
+class CancelCallback : public ceres::IterationCallback {
+ public:
+  explicit CancelCallback(std::function<bool()> keepGoing) : m_keepGoing(std::move(keepGoing)) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    if (m_keepGoing && !m_keepGoing()) {
+      m_cancelled = true;
+      return ceres::SOLVER_ABORT;
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+  bool cancelled() const { return m_cancelled; }
+
+ private:
+  std::function<bool()> m_keepGoing;
+  bool m_cancelled = false;
+};
+
+// Ceres logs through glog. The library must not initialise glog (the application may), but its
+// warnings must not reach a CLI's stderr: keep only errors.
+void quietGlog() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (FLAGS_minloglevel < google::GLOG_ERROR) FLAGS_minloglevel = google::GLOG_ERROR;
+  });
+}
+
+// Sagittal point (x, z) of the line through q(ab) along w, and whether it exists.
+bool sagittalPoint(const AxisChart& chart, const double* w, const double* ab, Eigen::Vector2d* xz) {
+  double q[3];
+  chart.point(ab, q);
+  if (std::abs(w[1]) < 1e-6) return false;
+  const double t = -q[1] / w[1];
+  *xz = Eigen::Vector2d(q[0] + t * w[0], q[2] + t * w[2]);
+  return true;
+}
+
+// Jacobian (2×4) of the sagittal point with respect to [direction tangent (2), ab (2)], by
+// central differences through the sphere manifold's own Plus, so that it matches the tangent
+// space of the covariance.
+bool sagittalJacobian(const AxisChart& chart, const double* w, const double* ab,
+                      Eigen::Matrix<double, 2, 4>* J) {
+  const ceres::SphereManifold<3> sphere;
+  Eigen::Vector2d base;
+  if (!sagittalPoint(chart, w, ab, &base)) return false;
+  for (int j = 0; j < 4; ++j) {
+    const double h = j < 2 ? 1e-6 : 1e-4;
+    Eigen::Vector2d plus, minus;
+    double wp[3], wm[3], abp[2] = {ab[0], ab[1]}, abm[2] = {ab[0], ab[1]};
+    if (j < 2) {
+      double d[2] = {0.0, 0.0};
+      d[j] = h;
+      sphere.Plus(w, d, wp);
+      d[j] = -h;
+      sphere.Plus(w, d, wm);
+    } else {
+      std::copy(w, w + 3, wp);
+      std::copy(w, w + 3, wm);
+      abp[j - 2] += h;
+      abm[j - 2] -= h;
+    }
+    if (!sagittalPoint(chart, wp, abp, &plus) || !sagittalPoint(chart, wm, abm, &minus))
+      return false;
+    J->col(j) = (plus - minus) / (2.0 * h);
+  }
+  return true;
+}
+
+}  // namespace
+
+PoeSolveOutput solvePoe(const PoeSolveInput& in) {
+  quietGlog();
+  const std::vector<LabelledPose>& poses = *in.poses;
+  const AxisChart tcChart = AxisChart::around(in.start.tc);
+  const AxisChart stChart = AxisChart::around(in.start.st);
+
+  double w1[3], ab1[2] = {0.0, 0.0}, w2[3], ab2[2] = {0.0, 0.0}, X0[9];
+  Eigen::Map<Eigen::Vector3d>{w1} = in.start.tc.direction.normalized();
+  Eigen::Map<Eigen::Vector3d>{w2} = in.start.st.direction.normalized();
+  Eigen::Map<Eigen::Matrix<double, 9, 1>>{X0} = stack(in.start.neutral);
+  std::vector<std::array<double, 2>> theta(in.indices.size());
+  for (std::size_t i = 0; i < in.indices.size(); ++i)
+    theta[i] = {in.startAngles_rad[i].x(), in.startAngles_rad[i].y()};
+
+  ceres::Problem::Options problemOptions;
+  problemOptions.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problemOptions.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problemOptions);
+  std::unique_ptr<ceres::LossFunction> loss;
+  if (in.robustLoss) loss = std::make_unique<ceres::CauchyLoss>(in.robustScale_mm);
+  ceres::SphereManifold<3> sphere;
+
+  auto orderingGroups = std::make_shared<ceres::ParameterBlockOrdering>();
+  int residuals = 0;
+  int tangentParameters = 2 + 2 + 2 + 2 + 9;
+  for (std::size_t i = 0; i < in.indices.size(); ++i) {
+    const LabelledPose& pose = poses[static_cast<std::size_t>(in.indices[i])];
+    if (pose.trial == Trial::Neutral) {
+      auto* f = new ceres::AutoDiffCostFunction<NeutralSampleResidual, 9, 9>(
+          new NeutralSampleResidual{stack(pose.points), pose.sqrtInformation});
+      problem.AddResidualBlock(f, loss.get(), X0);
+    } else {
+      auto* f = new ceres::AutoDiffCostFunction<MovingSampleResidual, 9, 2, 3, 2, 3, 2, 9>(
+          new MovingSampleResidual{stack(pose.points), pose.sqrtInformation, tcChart, stChart});
+      problem.AddResidualBlock(f, loss.get(), theta[i].data(), w1, ab1, w2, ab2, X0);
+      orderingGroups->AddElementToGroup(theta[i].data(), 0);
+      tangentParameters += 2;
+    }
+    residuals += 9;
+  }
+  problem.SetManifold(w1, &sphere);
+  problem.SetManifold(w2, &sphere);
+  for (double* block : {w1, ab1, w2, ab2, X0}) orderingGroups->AddElementToGroup(block, 1);
+
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_SCHUR;
+  options.linear_solver_ordering = orderingGroups;
+  options.max_num_iterations = in.maxIterations;
+  options.num_threads = 1;  // deterministic, and the benchmarks measure one core
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  options.function_tolerance = 1e-10;
+  options.parameter_tolerance = 1e-10;
+  options.gradient_tolerance = 1e-12;
+  CancelCallback cancel(in.keepGoing);
+  options.callbacks.push_back(&cancel);
+
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+
+  PoeSolveOutput out;
+  out.cancelled = cancel.cancelled();
+  out.initialCost = summary.initial_cost;
+  out.finalCost = summary.final_cost;
+  out.iterations = static_cast<int>(summary.iterations.size());
+  out.converged = summary.termination_type == ceres::CONVERGENCE;
+  out.termination = QString::fromStdString(summary.BriefReport());
+  out.residualCount = residuals;
+  out.tangentParameterCount = tangentParameters;
+  out.usable = summary.IsSolutionUsable() && !out.cancelled;
+  if (!out.usable) return out;
+
+  double q1[3], q2[3];
+  tcChart.point(ab1, q1);
+  stChart.point(ab2, q2);
+  out.model.tc =
+      geometry::Line{Eigen::Map<Eigen::Vector3d>(q1), Eigen::Map<Eigen::Vector3d>(w1).normalized()};
+  out.model.st =
+      geometry::Line{Eigen::Map<Eigen::Vector3d>(q2), Eigen::Map<Eigen::Vector3d>(w2).normalized()};
+  const Eigen::Map<Eigen::Matrix<double, 9, 1>> x0(X0);
+  out.model.neutral.A = x0.segment<3>(0);
+  out.model.neutral.B = x0.segment<3>(3);
+  out.model.neutral.C = x0.segment<3>(6);
+  out.model.neutral.PM = (out.model.neutral.A + out.model.neutral.B + out.model.neutral.C) / 3.0;
+  out.angles_rad.resize(in.indices.size());
+  for (std::size_t i = 0; i < in.indices.size(); ++i)
+    out.angles_rad[i] = Eigen::Vector2d(theta[i][0], theta[i][1]);
+
+  {
+    // Σ r² without the robust loss, for the RMS and the noise estimate.
+    ceres::Problem::EvaluateOptions eval;
+    std::vector<double> r;
+    double cost = 0.0;
+    if (in.robustLoss) {
+      problem.Evaluate(eval, &cost, &r, nullptr, nullptr);
+      double s = 0.0;
+      for (double v : r) s += v * v;
+      out.sumSquares = s;
+    } else {
+      out.sumSquares = 2.0 * summary.final_cost;
+    }
+  }
+
+  if (!in.computeCovariance) return out;
+  ceres::Covariance::Options covOptions;
+  covOptions.num_threads = 1;
+  covOptions.algorithm_type = ceres::SPARSE_QR;
+  ceres::Covariance covariance(covOptions);
+  std::vector<std::pair<const double*, const double*>> blocks;
+  const std::vector<const double*> axisBlocks{w1, ab1, w2, ab2};
+  for (const double* a : axisBlocks)
+    for (const double* b : axisBlocks) blocks.emplace_back(a, b);
+  for (int k : in.covarianceAngles)
+    blocks.emplace_back(theta[static_cast<std::size_t>(k)].data(),
+                        theta[static_cast<std::size_t>(k)].data());
+  if (!covariance.Compute(blocks, &problem)) {
+    qCInfo(lcAnalysis) << "covariance of the axis parameters is not available (rank-deficient)";
+    return out;
+  }
+  Eigen::Matrix<double, 8, 8, Eigen::RowMajor> C;
+  if (!covariance.GetCovarianceMatrixInTangentSpace(axisBlocks, C.data())) return out;
+  if (!C.allFinite()) return out;
+  out.covarianceOk = true;
+  // Ceres' sphere manifold turns the direction by half the norm of its tangent vector (its Plus
+  // goes through the half-angle), so angles in radians are half the tangent coordinates.
+  out.tcDirectionCov = C.block<2, 2>(0, 0) / 4.0;
+  out.stDirectionCov = C.block<2, 2>(4, 4) / 4.0;
+  Eigen::Matrix<double, 2, 4> J;
+  out.tcPointValid = sagittalJacobian(tcChart, w1, ab1, &J);
+  out.tcPointCov = out.tcPointValid ? (J * C.block<4, 4>(0, 0) * J.transpose()).eval()
+                                    : Eigen::Matrix2d::Constant(std::nan(""));
+  out.stPointValid = sagittalJacobian(stChart, w2, ab2, &J);
+  out.stPointCov = out.stPointValid ? (J * C.block<4, 4>(4, 4) * J.transpose()).eval()
+                                    : Eigen::Matrix2d::Constant(std::nan(""));
+  for (int k : in.covarianceAngles) {
+    Eigen::Matrix<double, 2, 2, Eigen::RowMajor> A;
+    const double* t = theta[static_cast<std::size_t>(k)].data();
+    if (!covariance.GetCovarianceBlockInTangentSpace(t, t, A.data())) A.setConstant(std::nan(""));
+    out.angleCov_rad2.push_back(A);
+  }
+  return out;
+}
+
+}  // namespace turmell::analysis::detail

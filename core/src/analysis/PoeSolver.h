@@ -1,0 +1,52 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <QString>
+#include <functional>
+#include <vector>
+
+#include "turmell/analysis/AxisFit.h"
+#include "turmell/analysis/Poses.h"
+#include "turmell/analysis/TwoAxisModel.h"
+
+// The Ceres two-axis product-of-exponentials solve behind fitAnkleAxes (private to the area).
+namespace turmell::analysis::detail {
+
+struct PoeSolveInput {
+  const std::vector<LabelledPose>* poses = nullptr;
+  std::vector<int> indices;                      // which poses enter the problem
+  TwoAxisModel start;                            // initial axes and neutral vertices
+  std::vector<Eigen::Vector2d> startAngles_rad;  // per index (ignored for neutral poses)
+  bool robustLoss = false;
+  double robustScale_mm = 3.0;
+  int maxIterations = 100;
+  bool computeCovariance = false;
+  std::vector<int> covarianceAngles;  // positions in `indices` whose θ covariance is wanted
+  std::function<bool()> keepGoing;    // false cancels
+};
+
+struct PoeSolveOutput {
+  bool usable = false;
+  bool cancelled = false;
+  TwoAxisModel model;
+  std::vector<Eigen::Vector2d> angles_rad;  // per index
+  double initialCost = 0.0;
+  double finalCost = 0.0;   // ½ Σ r² (after the loss, if any)
+  double sumSquares = 0.0;  // Σ r² without the loss
+  int residualCount = 0;
+  int tangentParameterCount = 0;
+  int iterations = 0;
+  bool converged = false;
+  QString termination;
+  // Covariances for unit noise variance, (JᵀJ)⁻¹ at the solution: per axis the direction in a
+  // tangent basis (rad²) and the sagittal point (x, z) (mm²); per requested θ, rad².
+  bool covarianceOk = false;
+  Eigen::Matrix2d tcDirectionCov, tcPointCov, stDirectionCov, stPointCov;
+  bool tcPointValid = true;
+  bool stPointValid = true;
+  std::vector<Eigen::Matrix2d> angleCov_rad2;  // per covarianceAngles entry
+};
+
+PoeSolveOutput solvePoe(const PoeSolveInput& input);
+
+}  // namespace turmell::analysis::detail

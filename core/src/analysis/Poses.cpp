@@ -1,0 +1,145 @@
+#include "turmell/analysis/Poses.h"
+
+#include <QFile>
+#include <QList>
+#include <QStringList>
+#include <array>
+#include <cmath>
+
+namespace turmell::analysis {
+
+QString trialName(Trial trial) {
+  switch (trial) {
+    case Trial::Neutral:
+      return QStringLiteral("neutral");
+    case Trial::Flexion:
+      return QStringLiteral("flexion");
+    case Trial::Inversion:
+      return QStringLiteral("inversion");
+  }
+  return {};
+}
+
+std::optional<Trial> parseTrialName(const QString& name) {
+  for (Trial t : {Trial::Neutral, Trial::Flexion, Trial::Inversion}) {
+    if (name == trialName(t)) return t;
+  }
+  return std::nullopt;
+}
+
+LabelledPose makePose(Trial trial, const Eigen::Vector3d& A, const Eigen::Vector3d& B,
+                      const Eigen::Vector3d& C) {
+  LabelledPose p;
+  p.trial = trial;
+  p.points = kinematics::PlatformPoints{A, B, C, (A + B + C) / 3.0};
+  return p;
+}
+
+int minimumSamples(Trial trial) {
+  // A circle through one trajectory needs three points; five leave some redundancy. One neutral
+  // sample is enough to define the zero pose.
+  return trial == Trial::Neutral ? 1 : 5;
+}
+
+std::array<int, 3> countByTrial(const std::vector<LabelledPose>& poses) {
+  std::array<int, 3> n{0, 0, 0};
+  for (const LabelledPose& p : poses) ++n[static_cast<int>(p.trial)];
+  return n;
+}
+
+std::variant<std::vector<LabelledPose>, QString> parsePosesCsv(const QByteArray& csv) {
+  static const QStringList kColumns{
+      QStringLiteral("trial"), QStringLiteral("A_x"), QStringLiteral("A_y"), QStringLiteral("A_z"),
+      QStringLiteral("B_x"),   QStringLiteral("B_y"), QStringLiteral("B_z"), QStringLiteral("C_x"),
+      QStringLiteral("C_y"),   QStringLiteral("C_z")};
+  std::vector<LabelledPose> poses;
+  std::array<QList<int>, 3> linesOf;
+  const QList<QByteArray> lines = csv.split('\n');
+  bool seenData = false;
+  for (qsizetype i = 0; i < lines.size(); ++i) {
+    const int lineNo = static_cast<int>(i) + 1;
+    const QString line = QString::fromUtf8(lines[i]).trimmed();
+    if (line.isEmpty() || line.startsWith(QLatin1Char('#'))) continue;
+    QStringList fields = line.split(QLatin1Char(','));
+    for (QString& f : fields) f = f.trimmed();
+    if (!seenData && fields.value(0) == QLatin1String("trial")) {
+      if (fields != kColumns)
+        return QStringLiteral("line %1: header must be \"%2\"")
+            .arg(lineNo)
+            .arg(kColumns.join(QLatin1Char(',')));
+      seenData = true;
+      continue;
+    }
+    seenData = true;
+    if (fields.size() != kColumns.size())
+      return QStringLiteral("line %1: expected %2 comma-separated fields, found %3")
+          .arg(lineNo)
+          .arg(kColumns.size())
+          .arg(fields.size());
+    const std::optional<Trial> trial = parseTrialName(fields[0]);
+    if (!trial)
+      return QStringLiteral(
+                 "line %1: unknown trial \"%2\" (expected neutral, flexion or inversion)")
+          .arg(lineNo)
+          .arg(fields[0]);
+    double v[9];
+    for (int k = 0; k < 9; ++k) {
+      bool ok = false;
+      v[k] = fields[k + 1].toDouble(&ok);
+      if (!ok || !std::isfinite(v[k]))
+        return QStringLiteral("line %1: %2 \"%3\" is not a finite number")
+            .arg(lineNo)
+            .arg(kColumns[k + 1], fields[k + 1]);
+    }
+    LabelledPose pose =
+        makePose(*trial, {v[0], v[1], v[2]}, {v[3], v[4], v[5]}, {v[6], v[7], v[8]});
+    pose.sourceLine = lineNo;
+    const Eigen::Vector3d& A = pose.points.A;
+    const Eigen::Vector3d& B = pose.points.B;
+    const Eigen::Vector3d& C = pose.points.C;
+    if ((B - A).cross(C - A).norm() < 1e-6)
+      return QStringLiteral("line %1: vertices A, B, C are collinear").arg(lineNo);
+    linesOf[static_cast<int>(*trial)].append(lineNo);
+    poses.push_back(std::move(pose));
+  }
+  for (Trial t : {Trial::Neutral, Trial::Flexion, Trial::Inversion}) {
+    const QList<int>& l = linesOf[static_cast<int>(t)];
+    if (l.size() >= minimumSamples(t)) continue;
+    QString where =
+        l.isEmpty() ? QStringLiteral("none found")
+                    : QStringLiteral("found %1, on line%2 %3")
+                          .arg(l.size())
+                          .arg(l.size() > 1 ? QStringLiteral("s") : QString())
+                          .arg(l.size() > 1 ? QStringLiteral("%1–%2").arg(l.first()).arg(l.last())
+                                            : QString::number(l.first()));
+    return QStringLiteral("trial \"%1\" needs at least %2 samples (%3)")
+        .arg(trialName(t))
+        .arg(minimumSamples(t))
+        .arg(where);
+  }
+  return poses;
+}
+
+std::variant<std::vector<LabelledPose>, QString> loadPosesCsv(const QString& path) {
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly))
+    return QStringLiteral("cannot read poses file %1: %2").arg(path, file.errorString());
+  auto result = parsePosesCsv(file.readAll());
+  if (auto* message = std::get_if<QString>(&result))
+    return QStringLiteral("%1: %2").arg(path, *message);
+  return result;
+}
+
+QByteArray posesToCsv(const std::vector<LabelledPose>& poses) {
+  QByteArray out = "trial,A_x,A_y,A_z,B_x,B_y,B_z,C_x,C_y,C_z\n";
+  for (const LabelledPose& p : poses) {
+    out += trialName(p.trial).toLatin1();
+    for (const Eigen::Vector3d* v : {&p.points.A, &p.points.B, &p.points.C}) {
+      for (int k = 0; k < 3; ++k) out += ',' + QByteArray::number((*v)[k], 'g', 17);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace turmell::analysis

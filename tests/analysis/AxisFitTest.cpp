@@ -1,0 +1,239 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "EigenMatchers.h"
+#include "turmell/analysis/AxisFit.h"
+#include "turmell/analysis/Simulator.h"
+#include "turmell/geometry/Units.h"
+
+namespace turmell::analysis {
+namespace {
+
+double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return geometry::radToDeg(
+      std::acos(std::clamp(std::abs(a.normalized().dot(b.normalized())), 0.0, 1.0)));
+}
+
+Eigen::Vector3d sagittal(const geometry::Line& l) {
+  return *l.intersectPlane(Eigen::Vector3d::UnitY(), 0.0);
+}
+
+SimulationOptions noiseFree() {
+  SimulationOptions o;
+  o.noise_mm = 0.0;
+  return o;
+}
+
+TEST(PoeFit, RecoversKnownAxesFromExactCoupledMotion) {
+  const Simulation sim = simulateTrials(noiseFree());
+  const FitResult r = fitAnkleAxes(sim.poses);
+  ASSERT_TRUE(r.ok()) << r.message.toStdString();
+  EXPECT_LT(angleDeg(r.tc.line.direction, sim.truth.tc.direction), 1e-5);
+  EXPECT_LT(angleDeg(r.st.line.direction, sim.truth.st.direction), 1e-5);
+  EXPECT_LT((r.tc.line.point_mm - sagittal(sim.truth.tc)).norm(), 1e-4);
+  EXPECT_LT((r.st.line.point_mm - sagittal(sim.truth.st)).norm(), 1e-4);
+  EXPECT_LT(r.rms_mm, 1e-5);
+  for (std::size_t i = 0; i < sim.poses.size(); ++i) {
+    EXPECT_NEAR(r.angles_deg[i].x(), sim.trueAngles_deg[i].x(), 1e-4) << i;
+    EXPECT_NEAR(r.angles_deg[i].y(), sim.trueAngles_deg[i].y(), 1e-4) << i;
+  }
+  // The simulated extremes (the sweep's samples do not hit the peaks exactly).
+  double hi = 0.0, lo = 0.0;
+  for (const auto& a : sim.trueAngles_deg) {
+    hi = std::max(hi, a.x());
+    lo = std::min(lo, a.x());
+  }
+  EXPECT_NEAR(r.rom.dorsiflexion.value_deg, hi, 1e-4);
+  EXPECT_NEAR(r.rom.plantarflexion.value_deg, -lo, 1e-4);
+  EXPECT_GT(r.rom.inversion.value_deg, 15.0);
+  EXPECT_GT(r.rom.eversion.value_deg, 5.0);
+}
+
+TEST(PoeFit, DirectionsFollowTheReferenceHemispheres) {
+  const Simulation sim = simulateTrials(SimulationOptions{});
+  FitOptions o;
+  const FitResult a = fitAnkleAxes(sim.poses, o);
+  o.tcReference = -o.tcReference;
+  const FitResult b = fitAnkleAxes(sim.poses, o);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_GT(a.tc.line.direction.y(), 0.0);
+  EXPECT_GT(a.st.line.direction.x(), 0.0);
+  EXPECT_THAT(b.tc.line.direction, test::IsNear((-a.tc.line.direction).eval(), 1e-7));
+  // θ1 changes sign with its axis: dorsi- and plantarflexion swap.
+  EXPECT_NEAR(b.rom.dorsiflexion.value_deg, a.rom.plantarflexion.value_deg, 1e-5);
+}
+
+TEST(PoeFit, IsReproducibleToTheLastBit) {
+  const Simulation sim = simulateTrials(SimulationOptions{});
+  const FitResult a = fitAnkleAxes(sim.poses);
+  const FitResult b = fitAnkleAxes(sim.poses);
+  ASSERT_TRUE(a.ok());
+  EXPECT_EQ(a.tc.line.direction, b.tc.line.direction);
+  EXPECT_EQ(a.st.line.point_mm, b.st.line.point_mm);
+  EXPECT_EQ(a.tc.directionCi95_deg, b.tc.directionCi95_deg);
+  EXPECT_EQ(a.rms_mm, b.rms_mm);
+}
+
+TEST(PoeFit, ReportsConfidenceAndIdentifiabilityAtBaselineNoise) {
+  const Simulation sim = simulateTrials(SimulationOptions{});
+  const FitResult r = fitAnkleAxes(sim.poses);
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.solver.covarianceOk);
+  for (const AxisEstimate* a : {&r.tc, &r.st}) {
+    EXPECT_TRUE(a->identifiable) << a->reason.toStdString();
+    EXPECT_TRUE(a->reason.isEmpty());
+    EXPECT_GT(a->directionCi95_deg, 0.0);
+    EXPECT_LT(a->directionCi95_deg, 10.0);
+    EXPECT_GT(a->pointCi95_mm, 0.0);
+    EXPECT_NEAR(a->line.point_mm.y(), 0.0, 1e-9);
+    EXPECT_THAT(a->plucker.moment_mm,
+                test::IsNear(a->line.point_mm.cross(a->line.direction).eval(), 1e-9));
+  }
+  // The noise estimate recovers the simulated σ (0.5 mm); the RMS 3D distance is √3 σ reduced
+  // by the degrees of freedom the fit absorbs (m residuals, n unknowns).
+  EXPECT_NEAR(r.sigma_mm, 0.5, 0.05);
+  const double m = 9.0 * static_cast<double>(sim.poses.size());
+  const double n = 17.0 + 2.0 * static_cast<double>(sim.poses.size() - 20);
+  EXPECT_NEAR(r.rms_mm, 0.5 * std::sqrt(3.0 * (m - n) / m), 0.05);
+  for (const RomValue* v :
+       {&r.rom.dorsiflexion, &r.rom.plantarflexion, &r.rom.inversion, &r.rom.eversion}) {
+    EXPECT_GT(v->ci95_deg, 0.0);
+    EXPECT_LT(v->ci95_deg, 3.0);
+  }
+}
+
+TEST(PoeFit, SaysSoWhenAnAxisCannotBePinnedDown) {
+  SimulationOptions o;
+  o.inversion_deg = 1.5;
+  o.eversion_deg = 1.0;
+  o.coupling_deg = 0.3;
+  const FitResult r = fitAnkleAxes(simulateTrials(o).poses);
+  ASSERT_TRUE(r.ok()) << r.message.toStdString();
+  EXPECT_TRUE(r.tc.identifiable) << r.tc.reason.toStdString();
+  EXPECT_FALSE(r.st.identifiable);
+  EXPECT_FALSE(r.st.reason.isEmpty());
+}
+
+TEST(PoeFit, LargeConfidenceMakesAnAxisUnidentifiable) {
+  SimulationOptions o;
+  o.noise_mm = 3.0;
+  o.inversion_deg = 6.0;
+  o.eversion_deg = 3.0;
+  FitOptions f;
+  const FitResult r = fitAnkleAxes(simulateTrials(o).poses, f);
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(r.st.identifiable);
+  EXPECT_TRUE(r.st.reason.contains("confidence")) << r.st.reason.toStdString();
+}
+
+TEST(PoeFit, RobustLossResistsOutlierSamples) {
+  SimulationOptions o;
+  o.outlierFraction = 0.08;
+  o.outlierMagnitude_mm = 20.0;
+  o.seed = 7;
+  const Simulation sim = simulateTrials(o);
+  FitOptions plain, robust;
+  robust.robustLoss = true;
+  const FitResult a = fitAnkleAxes(sim.poses, plain);
+  const FitResult b = fitAnkleAxes(sim.poses, robust);
+  ASSERT_TRUE(a.ok() && b.ok());
+  const double errPlain = angleDeg(a.st.line.direction, sim.truth.st.direction) +
+                          angleDeg(a.tc.line.direction, sim.truth.tc.direction);
+  const double errRobust = angleDeg(b.st.line.direction, sim.truth.st.direction) +
+                           angleDeg(b.tc.line.direction, sim.truth.tc.direction);
+  std::printf("[ robust   ] summed direction error: plain %.2f deg, robust %.2f deg\n", errPlain,
+              errRobust);
+  EXPECT_LT(errRobust, 0.5 * errPlain);
+}
+
+TEST(PoeFit, MultiStartFindsTheSameMinimumFromEveryStart) {
+  const Simulation sim = simulateTrials(SimulationOptions{});
+  FitOptions one, many;
+  one.starts = 1;
+  many.starts = 6;
+  const FitResult a = fitAnkleAxes(sim.poses, one);
+  const FitResult b = fitAnkleAxes(sim.poses, many);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(b.solver.startsTried, 6);
+  EXPECT_LT(angleDeg(a.tc.line.direction, b.tc.line.direction), 1e-4);
+  EXPECT_LT((a.st.line.point_mm - b.st.line.point_mm).norm(), 1e-3);
+}
+
+TEST(PoeFit, ProgressIsReportedAndCancelStops) {
+  const Simulation sim = simulateTrials(SimulationOptions{});
+  FitOptions o;
+  int calls = 0;
+  double last = -1.0;
+  bool monotone = true;
+  o.progress = [&](double f, const QString&) {
+    monotone = monotone && f >= last;
+    last = f;
+    ++calls;
+    return true;
+  };
+  ASSERT_TRUE(fitAnkleAxes(sim.poses, o).ok());
+  EXPECT_GT(calls, 2);
+  EXPECT_TRUE(monotone);
+  EXPECT_DOUBLE_EQ(last, 1.0);
+  int n = 0;
+  o.progress = [&](double, const QString&) { return ++n < 3; };
+  EXPECT_EQ(fitAnkleAxes(sim.poses, o).status, FitStatus::Cancelled);
+}
+
+TEST(PoeFit, RefusesTooFewSamples) {
+  SimulationOptions o;
+  o.inversionSamples = 2;
+  const FitResult r = fitAnkleAxes(simulateTrials(o).poses);
+  EXPECT_EQ(r.status, FitStatus::NotEnoughData);
+  EXPECT_TRUE(r.message.contains("inversion"));
+}
+
+TEST(PoeFit, UsesPerSampleInformationWhenGiven) {
+  // Whitening by the true σ gives the same axes and unit-variance residuals.
+  Simulation sim = simulateTrials(SimulationOptions{});
+  const FitResult plain = fitAnkleAxes(sim.poses);
+  for (LabelledPose& p : sim.poses)
+    p.sqrtInformation = Eigen::Matrix<double, 9, 9>::Identity() / 0.5;
+  const FitResult white = fitAnkleAxes(sim.poses);
+  ASSERT_TRUE(plain.ok() && white.ok());
+  EXPECT_LT(angleDeg(plain.tc.line.direction, white.tc.line.direction), 1e-5);
+  EXPECT_NEAR(white.sigma_mm, 1.0, 0.1);  // dimensionless: residuals in units of σ
+  EXPECT_NEAR(white.tc.directionCi95_deg, plain.tc.directionCi95_deg,
+              0.15 * plain.tc.directionCi95_deg);
+}
+
+TEST(CircleFitMethod, IsExactForUncoupledNoiseFreeTrials) {
+  SimulationOptions o = noiseFree();
+  o.coupling_deg = 0.0;
+  const Simulation sim = simulateTrials(o);
+  FitOptions f;
+  f.method = FitMethod::Circles;
+  const FitResult r = fitAnkleAxes(sim.poses, f);
+  ASSERT_TRUE(r.ok()) << r.message.toStdString();
+  EXPECT_EQ(r.method, FitMethod::Circles);
+  EXPECT_LT(angleDeg(r.tc.line.direction, sim.truth.tc.direction), 1e-6);
+  EXPECT_LT(angleDeg(r.st.line.direction, sim.truth.st.direction), 1e-6);
+  EXPECT_LT((r.tc.line.point_mm - sagittal(sim.truth.tc)).norm(), 1e-5);
+  EXPECT_LT((r.st.line.point_mm - sagittal(sim.truth.st)).norm(), 1e-5);
+  EXPECT_TRUE(std::isnan(r.tc.directionCi95_deg));
+  EXPECT_FALSE(r.tc.identifiable);  // no confidence: it cannot claim one
+}
+
+TEST(CircleFitMethod, IsBiasedByCoupledMotionWherePoeIsNot) {
+  const Simulation sim = simulateTrials(noiseFree());
+  FitOptions f;
+  f.method = FitMethod::Circles;
+  const FitResult circles = fitAnkleAxes(sim.poses, f);
+  const FitResult poe = fitAnkleAxes(sim.poses);
+  ASSERT_TRUE(circles.ok() && poe.ok());
+  const double circleErr = (circles.st.line.point_mm - sagittal(sim.truth.st)).norm() +
+                           (circles.tc.line.point_mm - sagittal(sim.truth.tc)).norm();
+  EXPECT_GT(circleErr, 1.0);
+  EXPECT_GT(circles.rms_mm, 0.1);
+  EXPECT_LT(poe.rms_mm, 1e-5);
+}
+
+}  // namespace
+}  // namespace turmell::analysis

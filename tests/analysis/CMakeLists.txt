@@ -1,0 +1,9 @@
+turmell_add_test(analysis_tests
+  SOURCES
+    PosesTest.cpp
+    CircleFitTest.cpp
+    TwoAxisModelTest.cpp
+    AxisFitTest.cpp
+    MonteCarloTest.cpp
+  LIBS Turmell::core
+  TIMEOUT 300)
