@@ -8,5 +8,13 @@ namespace turmell::cli {
 
 int runFk(const QStringList& arguments);
 int runWorkspace(const QStringList& arguments);
+int runSimulate(const QStringList& arguments);
+int runDecode(const QStringList& arguments);
+int runRecord(const QStringList& arguments);
+int runDevice(const QStringList& arguments);
+int runTrilaterate(const QStringList& arguments);
+int runFit(const QStringList& arguments);
+int runDb(const QStringList& arguments);
+int runExport(const QStringList& arguments);
 
 }  // namespace turmell::cli

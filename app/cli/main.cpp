@@ -21,6 +21,20 @@ const std::vector<Subcommand>& subcommands() {
       {"fk", "forward kinematics of the ankle model at (θ1, θ2)", turmell::cli::runFk},
       {"workspace", "maximal wire length per module over a (θ1, θ2) range",
        turmell::cli::runWorkspace},
+      {"device", "the device profile, its conditioning and a pose noise study",
+       turmell::cli::runDevice},
+      {"trilaterate", "platform vertices from the seven wire lengths (CSV in, CSV out)",
+       turmell::cli::runTrilaterate},
+      {"fit", "talocrural and subtalar axes and range of motion from labelled poses",
+       turmell::cli::runFit},
+      {"simulate", "the simulated device's byte stream for a scripted movement",
+       turmell::cli::runSimulate},
+      {"record", "record a serial device's raw bytes with host timestamps", turmell::cli::runRecord},
+      {"decode", "decode a byte stream or recording: frame counters or samples",
+       turmell::cli::runDecode},
+      {"db", "check, back up or restore a clinical records database", turmell::cli::runDb},
+      {"export", "a stored session's poses (fit input) or raw frames as CSV",
+       turmell::cli::runExport},
   };
   return table;
 }

@@ -1,0 +1,192 @@
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <cmath>
+
+#include "CliCommon.h"
+#include "Commands.h"
+#include "turmell/acquisition/SimulatedDevice.h"
+
+namespace turmell::cli {
+namespace {
+
+QJsonObject lineJson(const geometry::Line& l) {
+  return QJsonObject{{QStringLiteral("point_mm"), toJson(l.point_mm)},
+                     {QStringLiteral("direction"), toJson(l.direction)}};
+}
+
+QJsonObject truthJson(const acquisition::SimulatedRecording& r,
+                      const acquisition::SimulatorOptions& o, double seconds) {
+  const acquisition::SimulatedDevice geometry(o);
+  QJsonArray movements;
+  for (const auto& m : r.movements) {
+    movements.append(QJsonObject{
+        {QStringLiteral("label"), m.label},
+        {QStringLiteral("start_s"), m.start_s},
+        {QStringLiteral("end_s"), m.end_s},
+        {QStringLiteral("peak_theta1_deg"), m.peak.theta1_deg},
+        {QStringLiteral("peak_theta2_deg"), m.peak.theta2_deg},
+    });
+  }
+  QJsonArray samples;
+  for (const auto& t : r.truth) {
+    samples.append(QJsonArray{t.time_s, t.bootId, t.sequence, static_cast<double>(t.deviceTime_us),
+                              t.angles.theta1_deg, t.angles.theta2_deg, t.sent});
+  }
+  return QJsonObject{
+      {QStringLiteral("format"), QStringLiteral("turmell-simulation-truth")},
+      {QStringLiteral("version"), 1},
+      {QStringLiteral("trial"), QString::fromLatin1(acquisition::trialKindName(o.trial))},
+      {QStringLiteral("seconds"), seconds},
+      {QStringLiteral("rate_hz"), o.rate_hz},
+      {QStringLiteral("seed"), static_cast<double>(o.seed)},
+      {QStringLiteral("noise_mm"), o.wireNoise_mm},
+      {QStringLiteral("frame"), QStringLiteral("base")},
+      {QStringLiteral("tc_axis"), lineJson(geometry.tcAxis_base())},
+      {QStringLiteral("st_axis_neutral"), lineJson(geometry.stAxis_base(0.0))},
+      {QStringLiteral("movements"), movements},
+      {QStringLiteral("sample_columns"),
+       QJsonArray{QStringLiteral("time_s"), QStringLiteral("boot_id"), QStringLiteral("sequence"),
+                  QStringLiteral("device_time_us"), QStringLiteral("theta1_deg"),
+                  QStringLiteral("theta2_deg"), QStringLiteral("sent")}},
+      {QStringLiteral("samples"), samples},
+  };
+}
+
+bool writeFile(const QString& command, const QString& path, const QByteArray& bytes) {
+  QFile f(path);
+  if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(bytes) != bytes.size()) {
+    printError(command, QStringLiteral("cannot write %1: %2").arg(path, f.errorString()));
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int runSimulate(const QStringList& arguments) {
+  const QString command = QStringLiteral("simulate");
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral(
+      "Writes the exact byte stream the Turmell-Meter firmware would send for a scripted ankle "
+      "movement of the simulated device (the prototype's profile, the ankle model's TC axis "
+      "through (0, 0, -50) mm of the base frame). The device powers on, the host starts "
+      "streaming at once."));
+  const QCommandLineOption trial(QStringLiteral("trial"),
+                                 QStringLiteral("neutral, flexion, inversion, coupled or session."),
+                                 QStringLiteral("KIND"));
+  const QCommandLineOption seconds(QStringLiteral("seconds"),
+                                   QStringLiteral("Length of the recording in seconds."),
+                                   QStringLiteral("N"));
+  const QCommandLineOption rate(QStringLiteral("rate"),
+                                QStringLiteral("Sample rate in Hz (default 200)."),
+                                QStringLiteral("HZ"));
+  const QCommandLineOption seed(QStringLiteral("seed"),
+                                QStringLiteral("Seed of the noise (default 1)."),
+                                QStringLiteral("K"));
+  const QCommandLineOption noise(QStringLiteral("noise-mm"),
+                                 QStringLiteral("Wire-length noise, standard deviation in mm "
+                                                "(default 0.2)."),
+                                 QStringLiteral("S"));
+  const QCommandLineOption drop(QStringLiteral("drop"),
+                                QStringLiteral("Probability that a frame is lost (default 0)."),
+                                QStringLiteral("P"));
+  const QCommandLineOption corrupt(
+      QStringLiteral("corrupt"),
+      QStringLiteral("Probability that a frame has a changed byte (default 0)."),
+      QStringLiteral("P"));
+  const QCommandLineOption disconnect(
+      QStringLiteral("disconnect-at"),
+      QStringLiteral("Drop the link for one second at this time (s); the device then reboots."),
+      QStringLiteral("S"));
+  const QCommandLineOption out(QStringLiteral("out"), QStringLiteral("Output byte stream file."),
+                               QStringLiteral("FILE"));
+  const QCommandLineOption truth(QStringLiteral("truth"),
+                                 QStringLiteral("Write the movement windows and true angles as "
+                                                "JSON to this file."),
+                                 QStringLiteral("FILE"));
+  parser.addOptions({trial, seconds, rate, seed, noise, drop, corrupt, disconnect, out, truth});
+  if (auto exit = parseOrExit(parser, arguments, command)) return *exit;
+  if (!parser.positionalArguments().isEmpty()) {
+    printError(
+        command,
+        QStringLiteral("unexpected argument \"%1\"").arg(parser.positionalArguments().first()));
+    return kExitUsage;
+  }
+  for (const QCommandLineOption* required : {&trial, &seconds, &out}) {
+    if (!parser.isSet(*required)) {
+      printError(command, QStringLiteral("--%1 is required").arg(required->names().first()));
+      return kExitUsage;
+    }
+  }
+
+  acquisition::SimulatorOptions o;
+  const auto kind = acquisition::trialKindFromName(parser.value(trial));
+  if (!kind) {
+    printError(command,
+               QStringLiteral("--trial \"%1\" is not one of neutral, flexion, inversion, coupled, "
+                              "session")
+                   .arg(parser.value(trial)));
+    return kExitUsage;
+  }
+  o.trial = *kind;
+
+  // A number option within [lo, hi]; false after printing the error.
+  auto number = [&](const QCommandLineOption& option, double lo, double hi, double* value) {
+    if (!parser.isSet(option)) return true;
+    const auto v = parseNumber(parser.value(option));
+    if (!v || *v < lo || *v > hi) {
+      printError(command, QStringLiteral("--%1 \"%2\" must be a number in [%3, %4]")
+                              .arg(option.names().first(), parser.value(option))
+                              .arg(lo)
+                              .arg(hi));
+      return false;
+    }
+    *value = *v;
+    return true;
+  };
+  double secondsValue = 0.0, rateValue = protocol::kDefaultRate_hz, seedValue = 1.0;
+  double noiseValue = o.wireNoise_mm, dropValue = 0.0, corruptValue = 0.0, disconnectValue = -1.0;
+  if (!number(seconds, 0.0, 24 * 3600.0, &secondsValue) ||
+      !number(rate, protocol::kMinRate_hz, protocol::kMaxRate_hz, &rateValue) ||
+      !number(seed, 0.0, 9007199254740991.0, &seedValue) ||
+      !number(noise, 0.0, 100.0, &noiseValue) || !number(drop, 0.0, 1.0, &dropValue) ||
+      !number(corrupt, 0.0, 1.0, &corruptValue) ||
+      !number(disconnect, 0.0, 24 * 3600.0, &disconnectValue)) {
+    return kExitUsage;
+  }
+  if (rateValue != std::floor(rateValue) || seedValue != std::floor(seedValue)) {
+    printError(command, QStringLiteral("--rate and --seed take whole numbers"));
+    return kExitUsage;
+  }
+  o.rate_hz = static_cast<std::uint16_t>(rateValue);
+  o.seed = static_cast<std::uint64_t>(seedValue);
+  o.wireNoise_mm = noiseValue;
+  o.faults.dropProbability = dropValue;
+  o.faults.corruptProbability = corruptValue;
+
+  std::optional<double> disconnectAt;
+  if (parser.isSet(disconnect)) disconnectAt = disconnectValue;
+  const acquisition::SimulatedRecording r =
+      acquisition::simulateRecording(o, secondsValue, disconnectAt);
+  if (!writeFile(command, parser.value(out),
+                 QByteArray(reinterpret_cast<const char*>(r.bytes.data()),
+                            static_cast<qsizetype>(r.bytes.size())))) {
+    return kExitDataError;
+  }
+  if (parser.isSet(truth)) {
+    o.scriptSeconds = secondsValue;
+    const QByteArray json =
+        QJsonDocument(truthJson(r, o, secondsValue)).toJson(QJsonDocument::Compact);
+    if (!writeFile(command, parser.value(truth), json)) return kExitDataError;
+  }
+  printOut(QStringLiteral("%1: %2 bytes, %3 samples, %4 movements\n")
+               .arg(parser.value(out))
+               .arg(r.bytes.size())
+               .arg(r.truth.size())
+               .arg(r.movements.size()));
+  return kExitOk;
+}
+
+}  // namespace turmell::cli

@@ -1,0 +1,170 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "turmell/acquisition/MovementScript.h"
+#include "turmell/device/DeviceProfile.h"
+#include "turmell/geometry/Line.h"
+#include "turmell/kinematics/AnkleModel.h"
+#include "turmell/protocol/WireProtocol.h"
+
+// The simulated Turmell-Meter: the ankle model moves the platform of a device profile, and the
+// device answers the protocol's commands and streams exactly the bytes the firmware would send
+// (built by the protocol encoder). Deterministic for a seed.
+//
+// Frames: the ankle model (kinematics::AnkleModel, model frame) is placed in the device base
+// frame by a pure translation that puts its talocrural axis through tcAxisPoint_base
+// (0, 0, −50) mm, the point the authors' code uses; the platform is at the profile's home pose at
+// θ = (0, 0) and moves with the model's motion conjugated into the base frame:
+//   T_base_platform(θ) = T_base_model · g(θ1, θ2) · T_base_model⁻¹ · T_base_platform_home.
+// IMU1 is fixed to the base with its axes along the base axes, IMU2 to the platform with its axes
+// along the platform axes; both measure specific force (a − g) and angular rate in their frames.
+namespace turmell::acquisition {
+
+struct SimulatorFaults {
+  double dropProbability = 0.0;     // each frame is lost on the wire with this probability
+  double corruptProbability = 0.0;  // one byte of a frame is changed with this probability
+};
+
+struct SimulatorOptions {
+  TrialKind trial = TrialKind::Neutral;
+  double scriptSeconds = 10.0;  // the script's length; afterwards the foot rests at θ = 0
+  ScriptOptions script;
+  std::uint64_t seed = 1;
+
+  double wireNoise_mm = 0.2;    // Gaussian noise on each wire length, before the ADC
+  double accelNoise_g = 0.004;  // per axis (MPU-6050: about 400 µg/√Hz over ~100 Hz)
+  double gyroNoise_dps = 0.05;  // per axis
+  SimulatorFaults faults;
+
+  std::uint16_t firstBootId = 1;  // the EEPROM boot counter at the first power-on
+  std::uint32_t deviceSerial = 1;
+  std::uint8_t firmwareVersion[3] = {1, 0, 0};
+  std::uint16_t rate_hz = protocol::kDefaultRate_hz;
+  std::uint16_t alpha_q8 = protocol::kDefaultAlphaQ8;
+  double statusPeriod_s = 1.0;    // a status frame this often while streaming (0: never)
+  bool calibrationStored = true;  // the EEPROM holds a valid block (built from the profile)
+
+  device::DeviceProfile profile = device::defaultDeviceProfile();
+  kinematics::Anthropometry anthropometry;
+  Eigen::Vector3d tcAxisPoint_base{0.0, 0.0, -50.0};
+  Eigen::Vector3d gravityDirection_base{0.0, 0.0, -1.0};    // unit; the shank is upright
+  Eigen::Vector3d imu2_platform = Eigen::Vector3d::Zero();  // IMU2's place on the platform, mm
+};
+
+// The true state behind one simulated sample.
+struct TruthSample {
+  double time_s = 0.0;  // simulation time (from the simulator's start, across reboots)
+  std::uint16_t bootId = 0;
+  std::uint16_t sequence = 0;
+  std::uint32_t deviceTime_us = 0;
+  JointAngles angles;
+  bool sent = true;  // false when the frame was dropped (fault or link down)
+};
+
+class SimulatedDevice {
+ public:
+  explicit SimulatedDevice(SimulatorOptions options = {});
+
+  const SimulatorOptions& options() const { return m_options; }
+  const MovementScript& script() const { return m_script; }
+
+  // Power-on or reset (opening the serial port resets the Mega): the boot counter increments,
+  // the sequence restarts at 0, streaming stops and an Identify frame (token 0) is announced.
+  // The first reset happens in the constructor.
+  void reset();
+
+  // Bytes from the host (commands); replies are produced at the current time.
+  void receive(std::span<const std::uint8_t> bytes);
+
+  // Runs the device up to simulation time `time_us` and returns everything it sent since the last
+  // call, in order. Precondition: time_us ≥ now_us().
+  std::vector<std::uint8_t> advanceTo(std::uint64_t time_us);
+
+  // While the link is down, frames are built (sequence numbers consumed) but lost.
+  void setLinkUp(bool up) { m_linkUp = up; }
+
+  std::uint64_t now_us() const { return m_now_us; }
+  std::uint16_t bootId() const { return m_bootId; }
+  bool streaming() const { return m_streaming; }
+  std::uint16_t rate_hz() const { return m_rate_hz; }
+  std::uint16_t alpha_q8() const { return m_alpha_q8; }
+
+  // The truth of every sample built so far (sent or not).
+  const std::vector<TruthSample>& truth() const { return m_truth; }
+
+  // Model → base placement and the true geometry (base frame, mm).
+  const Eigen::Isometry3d& T_base_model() const { return m_T_base_model; }
+  Eigen::Isometry3d T_base_platform(const JointAngles& angles) const;
+  geometry::Line tcAxis_base() const;
+  geometry::Line stAxis_base(double theta1_deg) const;
+  const kinematics::AnkleModel& ankleModel() const { return m_model; }
+
+  // The calibration block the device keeps (from the profile: offset, counts/mm, zero 0).
+  static protocol::CalibrationBlock calibrationFromProfile(const device::DeviceProfile& profile,
+                                                           std::uint32_t serial);
+
+  // The firmware's integer EWMA step on 1/64 counts (α = alpha_q8 / 256):
+  //   y ← x·64 on the first sample, else y ← y + ⌊alpha_q8 · (x·64 − y) / 256⌋ (arithmetic shift).
+  static std::uint16_t ewmaStep(std::uint16_t y_q6, std::uint16_t x_counts, std::uint16_t alpha_q8,
+                                bool first);
+
+ private:
+  void emitFrame(std::vector<std::uint8_t> wire, bool countAsSample = false);
+  void handleCommand(const protocol::CommandPayload& command);
+  void buildSample(std::uint64_t tick_us);
+  void buildStatus();
+  std::uint32_t deviceMicros() const { return static_cast<std::uint32_t>(m_now_us - m_bootAt_us); }
+  void imuReadings(double t_s, protocol::ImuReading imu[2]);
+  std::int16_t noisyCounts(double value, double sigma, double scale);
+
+  SimulatorOptions m_options;
+  MovementScript m_script;
+  kinematics::AnkleModel m_model;
+  Eigen::Isometry3d m_T_base_model = Eigen::Isometry3d::Identity();
+  std::mt19937_64 m_rng;
+  std::mt19937_64 m_faultRng;  // separate, so faults do not change the sensor noise
+  std::normal_distribution<double> m_normal{0.0, 1.0};
+  std::uniform_real_distribution<double> m_uniform{0.0, 1.0};
+
+  std::uint64_t m_now_us = 0;
+  std::uint64_t m_bootAt_us = 0;
+  std::uint16_t m_bootId = 0;
+  std::uint16_t m_sequence = 0;
+  bool m_streaming = false;
+  bool m_linkUp = true;
+  std::uint16_t m_rate_hz = protocol::kDefaultRate_hz;
+  std::uint16_t m_alpha_q8 = protocol::kDefaultAlphaQ8;
+  std::uint64_t m_nextSample_us = 0;
+  std::uint64_t m_nextStatus_us = 0;
+  bool m_ewmaPrimed = false;
+  std::uint16_t m_ewma_q6[protocol::kChannelCount] = {};
+  std::uint16_t m_rxBadFrames = 0;
+  std::uint16_t m_maxSampleTime_us = 0;
+  bool m_calibrationValid = true;
+  std::uint8_t m_calibration[protocol::kCalibrationBlockBytes] = {};
+  protocol::FrameAccumulator<protocol::kMaxEncodedBytes> m_rx;
+  std::vector<std::uint8_t> m_out;
+  std::vector<TruthSample> m_truth;
+};
+
+// The byte stream of a whole simulated recording, as the CLI writes it: the device powers on at
+// t = 0, the host asks for its identity and starts streaming at once, and the device streams for
+// `seconds`. With `disconnectAt_s`, the link drops for `disconnectFor_s` seconds; then the port
+// is reopened (the Mega resets: new boot id) and the host starts streaming again.
+struct SimulatedRecording {
+  std::vector<std::uint8_t> bytes;
+  std::vector<TruthSample> truth;
+  std::vector<MovementWindow> movements;
+};
+SimulatedRecording simulateRecording(const SimulatorOptions& options, double seconds,
+                                     std::optional<double> disconnectAt_s = std::nullopt,
+                                     double disconnectFor_s = 1.0);
+
+}  // namespace turmell::acquisition

@@ -1,0 +1,9 @@
+#include "turmell/acquisition/AcquisitionLog.h"
+
+namespace turmell::acquisition {
+
+Q_LOGGING_CATEGORY(lcAcquisitionCategory, "turmell.acquisition")
+
+const QLoggingCategory& lcAcquisition() { return lcAcquisitionCategory(); }
+
+}  // namespace turmell::acquisition

@@ -1,0 +1,29 @@
+target_sources(turmell_core PRIVATE
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/acquisition/AcquisitionLog.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/acquisition/MovementScript.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/acquisition/SimulatedDevice.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/acquisition/Pipeline.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/acquisition/JerkTrigger.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/acquisition/RawStreamFile.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/acquisition/Transport.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/acquisition/SimulatedTransport.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/acquisition/ReplayTransport.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/acquisition/SerialTransport.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/acquisition/Recorder.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/acquisition/DeviceLink.h
+  AcquisitionLog.cpp
+  MovementScript.cpp
+  SimulatedDevice.cpp
+  Pipeline.cpp
+  JerkTrigger.cpp
+  RawStreamFile.cpp
+  Transport.cpp
+  SimulatedTransport.cpp
+  ReplayTransport.cpp
+  SerialWorker.h
+  SerialTransport.cpp
+  Recorder.cpp
+  DeviceLink.cpp)
+
+# The serial transport; private to the core (its header shows no QSerialPort type).
+target_link_libraries(turmell_core PRIVATE Qt6::SerialPort)

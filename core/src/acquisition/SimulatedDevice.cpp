@@ -1,0 +1,338 @@
+#include "turmell/acquisition/SimulatedDevice.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "turmell/geometry/Units.h"
+#include "turmell/protocol/Encoder.h"
+
+namespace turmell::acquisition {
+
+namespace {
+
+constexpr double kStandardGravity_mmps2 = 9806.65;
+constexpr double kDifferenceStep_s = 1e-3;  // central differences of the scripted motion
+
+std::int16_t clampToInt16(double v) {
+  return static_cast<std::int16_t>(std::clamp(std::lround(v), -32768L, 32767L));
+}
+
+}  // namespace
+
+SimulatedDevice::SimulatedDevice(SimulatorOptions options)
+    : m_options(std::move(options)),
+      m_script(MovementScript::make(m_options.trial, m_options.scriptSeconds, m_options.script)),
+      m_model(m_options.anthropometry),
+      m_rng(m_options.seed),
+      m_faultRng(m_options.seed ^ 0x9E3779B97F4A7C15ull),
+      m_bootId(static_cast<std::uint16_t>(m_options.firstBootId - 1u)),
+      m_rate_hz(m_options.rate_hz),
+      m_alpha_q8(m_options.alpha_q8),
+      m_calibrationValid(m_options.calibrationStored) {
+  m_T_base_model.translation() = m_options.tcAxisPoint_base - m_model.tcAxis().point_mm;
+  protocol::encodeCalibrationBlock(
+      calibrationFromProfile(m_options.profile, m_options.deviceSerial), m_calibration);
+  reset();
+}
+
+protocol::CalibrationBlock SimulatedDevice::calibrationFromProfile(
+    const device::DeviceProfile& profile, std::uint32_t serial) {
+  protocol::CalibrationBlock block{};
+  block.deviceSerial = serial;
+  for (int i = 0; i < protocol::kChannelCount; ++i) {
+    const device::WireCalibration& c = profile.sensors[static_cast<std::size_t>(i)].calibration;
+    block.channel[i].offset_mm = static_cast<float>(c.offset_mm);
+    block.channel[i].scale_countsPerMm = static_cast<float>(c.counts_per_mm);
+    block.channel[i].zero_counts = 0.0f;
+  }
+  return block;
+}
+
+std::uint16_t SimulatedDevice::ewmaStep(std::uint16_t y_q6, std::uint16_t x_counts,
+                                        std::uint16_t alpha_q8, bool first) {
+  const std::int32_t x_q6 = static_cast<std::int32_t>(x_counts) << protocol::kEwmaFractionBits;
+  if (first) return static_cast<std::uint16_t>(x_q6);
+  const std::int32_t d = x_q6 - static_cast<std::int32_t>(y_q6);
+  const std::int32_t step =
+      (static_cast<std::int32_t>(alpha_q8) * d) >> protocol::kAlphaFractionBits;
+  return static_cast<std::uint16_t>(static_cast<std::int32_t>(y_q6) + step);
+}
+
+void SimulatedDevice::reset() {
+  m_bootId = static_cast<std::uint16_t>(m_bootId + 1u);
+  m_bootAt_us = m_now_us;
+  m_sequence = 0;
+  m_streaming = false;
+  m_rate_hz = m_options.rate_hz;
+  m_alpha_q8 = m_options.alpha_q8;
+  m_ewmaPrimed = false;
+  m_rxBadFrames = 0;
+  m_rx.reset();
+  protocol::IdentifyPayload id{};
+  id.token = 0;
+  id.protocolVersion = protocol::kProtocolVersion;
+  std::copy(std::begin(m_options.firmwareVersion), std::end(m_options.firmwareVersion),
+            id.firmwareVersion);
+  id.deviceSerial = m_calibrationValid ? m_options.deviceSerial : 0u;
+  id.channelCount = protocol::kChannelCount;
+  id.imuCount = protocol::kImuCount;
+  id.adcBits = protocol::kAdcBits;
+  id.maxRate_hz = protocol::kMaxRate_hz;
+  emitFrame(protocol::encodeFrame(m_bootId, m_sequence++, id));
+}
+
+void SimulatedDevice::emitFrame(std::vector<std::uint8_t> wire, bool countAsSample) {
+  bool sent = m_linkUp;
+  if (sent && m_options.faults.dropProbability > 0.0 &&
+      m_uniform(m_faultRng) < m_options.faults.dropProbability) {
+    sent = false;
+  }
+  if (sent && m_options.faults.corruptProbability > 0.0 &&
+      m_uniform(m_faultRng) < m_options.faults.corruptProbability) {
+    const std::size_t at = static_cast<std::size_t>(m_faultRng() % wire.size());
+    wire[at] ^= static_cast<std::uint8_t>(1u + m_faultRng() % 255u);
+  }
+  if (countAsSample && !m_truth.empty()) m_truth.back().sent = sent;
+  if (sent) m_out.insert(m_out.end(), wire.begin(), wire.end());
+}
+
+void SimulatedDevice::receive(std::span<const std::uint8_t> bytes) {
+  for (const std::uint8_t b : bytes) {
+    if (m_rx.push(b) != protocol::PushEvent::FrameDone) continue;
+    if (m_rx.status() != protocol::FrameStatus::Ok) {
+      ++m_rxBadFrames;
+      continue;
+    }
+    protocol::CommandPayload c{};
+    const protocol::CommandResult parsed =
+        protocol::parseCommand(m_rx.payload(), m_rx.payloadSize(), &c);
+    if (parsed != protocol::CommandResult::Ok) {
+      ++m_rxBadFrames;
+      emitFrame(protocol::encodeFrame(m_bootId, m_sequence++,
+                                      protocol::ReplyPayload{c.token, c.command, parsed}));
+      continue;
+    }
+    handleCommand(c);
+  }
+}
+
+void SimulatedDevice::handleCommand(const protocol::CommandPayload& c) {
+  using protocol::Command;
+  using protocol::CommandResult;
+  auto reply = [&](CommandResult r) {
+    emitFrame(protocol::encodeFrame(m_bootId, m_sequence++,
+                                    protocol::ReplyPayload{c.token, c.command, r}));
+  };
+  switch (c.command) {
+    case Command::Identify: {
+      protocol::IdentifyPayload id{};
+      id.token = c.token;
+      id.protocolVersion = protocol::kProtocolVersion;
+      std::copy(std::begin(m_options.firmwareVersion), std::end(m_options.firmwareVersion),
+                id.firmwareVersion);
+      id.deviceSerial = m_calibrationValid ? m_options.deviceSerial : 0u;
+      id.channelCount = protocol::kChannelCount;
+      id.imuCount = protocol::kImuCount;
+      id.adcBits = protocol::kAdcBits;
+      id.maxRate_hz = protocol::kMaxRate_hz;
+      emitFrame(protocol::encodeFrame(m_bootId, m_sequence++, id));
+      return;
+    }
+    case Command::StartStreaming:
+      reply(CommandResult::Ok);
+      if (!m_streaming) {
+        m_streaming = true;
+        m_nextSample_us = m_now_us + 1000000u / m_rate_hz;
+        m_nextStatus_us = m_now_us + static_cast<std::uint64_t>(m_options.statusPeriod_s * 1e6);
+      }
+      return;
+    case Command::StopStreaming:
+      m_streaming = false;
+      reply(CommandResult::Ok);
+      return;
+    case Command::SetRate:
+      if (c.value < protocol::kMinRate_hz || c.value > protocol::kMaxRate_hz) {
+        reply(CommandResult::BadArgument);
+        return;
+      }
+      m_rate_hz = c.value;
+      m_nextSample_us = m_now_us + 1000000u / m_rate_hz;
+      reply(CommandResult::Ok);
+      return;
+    case Command::SetFilterAlpha:
+      if (c.value < protocol::kAlphaQ8Min || c.value > protocol::kAlphaQ8Max) {
+        reply(CommandResult::BadArgument);
+        return;
+      }
+      m_alpha_q8 = c.value;
+      reply(CommandResult::Ok);
+      return;
+    case Command::ReadCalibration: {
+      protocol::CalibrationPayload p{};
+      p.token = c.token;
+      p.valid = m_calibrationValid ? 1 : 0;
+      std::copy(std::begin(m_calibration), std::end(m_calibration), p.block);
+      emitFrame(protocol::encodeFrame(m_bootId, m_sequence++, p));
+      return;
+    }
+    case Command::WriteCalibration: {
+      protocol::CalibrationBlock block{};
+      if (protocol::decodeCalibrationBlock(c.calibration, &block) !=
+          protocol::CalibrationCheck::Ok) {
+        reply(CommandResult::BadCalibration);
+        return;
+      }
+      std::copy(std::begin(c.calibration), std::end(c.calibration), m_calibration);
+      m_calibrationValid = true;
+      m_options.deviceSerial = block.deviceSerial;
+      reply(CommandResult::Ok);
+      return;
+    }
+    case Command::GetStatus:
+      buildStatus();
+      return;
+  }
+  reply(CommandResult::UnknownCommand);
+}
+
+std::vector<std::uint8_t> SimulatedDevice::advanceTo(std::uint64_t time_us) {
+  assert(time_us >= m_now_us);
+  while (m_streaming) {
+    const bool statusFirst = m_options.statusPeriod_s > 0.0 && m_nextStatus_us < m_nextSample_us;
+    const std::uint64_t next = statusFirst ? m_nextStatus_us : m_nextSample_us;
+    if (next > time_us) break;
+    m_now_us = next;
+    if (statusFirst) {
+      buildStatus();
+      m_nextStatus_us += static_cast<std::uint64_t>(m_options.statusPeriod_s * 1e6);
+    } else {
+      buildSample(next);
+      m_nextSample_us += 1000000u / m_rate_hz;
+    }
+  }
+  m_now_us = time_us;
+  std::vector<std::uint8_t> out;
+  out.swap(m_out);
+  return out;
+}
+
+Eigen::Isometry3d SimulatedDevice::T_base_platform(const JointAngles& a) const {
+  return m_T_base_model * m_model.motion(a.theta1_deg, a.theta2_deg) * m_T_base_model.inverse() *
+         m_options.profile.T_base_platform_home;
+}
+
+geometry::Line SimulatedDevice::tcAxis_base() const {
+  const geometry::Line l = m_model.tcAxis();
+  return {m_T_base_model * l.point_mm, l.direction};
+}
+
+geometry::Line SimulatedDevice::stAxis_base(double theta1_deg) const {
+  const geometry::Line l = m_model.stAxisAt(theta1_deg);
+  return {m_T_base_model * l.point_mm, l.direction};
+}
+
+std::int16_t SimulatedDevice::noisyCounts(double value, double sigma, double scale) {
+  return clampToInt16((value + sigma * m_normal(m_rng)) * scale);
+}
+
+void SimulatedDevice::imuReadings(double t, protocol::ImuReading imu[2]) {
+  const Eigen::Vector3d g = m_options.gravityDirection_base.normalized();
+  const double accelScale = protocol::kAccelCountsPerG;
+  const double gyroScale = protocol::kGyroCountsPerDps_x10 / 10.0;
+  // IMU1: the base is at rest; it measures −g.
+  for (int a = 0; a < 3; ++a) {
+    imu[0].accel[a] = noisyCounts(-g[a], m_options.accelNoise_g, accelScale);
+    imu[0].gyro[a] = noisyCounts(0.0, m_options.gyroNoise_dps, gyroScale);
+  }
+  // IMU2: specific force and angular rate of the platform, in the platform frame.
+  const double h = kDifferenceStep_s;
+  const Eigen::Isometry3d Tm = T_base_platform(m_script.at(t - h));
+  const Eigen::Isometry3d T0 = T_base_platform(m_script.at(t));
+  const Eigen::Isometry3d Tp = T_base_platform(m_script.at(t + h));
+  const Eigen::Vector3d q = m_options.imu2_platform;
+  const Eigen::Vector3d a_mmps2 = (Tp * q - 2.0 * (T0 * q) + Tm * q) / (h * h);
+  const Eigen::AngleAxisd dR(Tp.linear() * Tm.linear().transpose());
+  const Eigen::Vector3d omega_base_radps = dR.axis() * dR.angle() / (2.0 * h);
+  const Eigen::Matrix3d Rt = T0.linear().transpose();
+  const Eigen::Vector3d f_platform_g = Rt * (a_mmps2 / kStandardGravity_mmps2 - g);
+  const Eigen::Vector3d w_platform_dps = Rt * omega_base_radps * (180.0 / geometry::kPi);
+  for (int a = 0; a < 3; ++a) {
+    imu[1].accel[a] = noisyCounts(f_platform_g[a], m_options.accelNoise_g, accelScale);
+    imu[1].gyro[a] = noisyCounts(w_platform_dps[a], m_options.gyroNoise_dps, gyroScale);
+  }
+}
+
+void SimulatedDevice::buildSample(std::uint64_t tick_us) {
+  const double t = tick_us * 1e-6;
+  const JointAngles angles = m_script.at(t);
+  device::WireLengths lengths = m_options.profile.lengthsAt(T_base_platform(angles));
+  for (double& l : lengths) l += m_options.wireNoise_mm * m_normal(m_rng);
+  const std::array<int, device::kSensorCount> counts = m_options.profile.quantizedCounts(lengths);
+
+  protocol::SamplePayload s{};
+  s.deviceTime_us = deviceMicros();
+  s.flags = protocol::kSampleImuBaseValid | protocol::kSampleImuPlatformValid;
+  if (m_calibrationValid) s.flags |= protocol::kSampleImuBiasApplied;
+  for (int c = 0; c < protocol::kChannelCount; ++c) {
+    s.raw_counts[c] = static_cast<std::uint16_t>(counts[static_cast<std::size_t>(c)]);
+    m_ewma_q6[c] = ewmaStep(m_ewma_q6[c], s.raw_counts[c], m_alpha_q8, !m_ewmaPrimed);
+    s.ewma_q6[c] = m_ewma_q6[c];
+  }
+  m_ewmaPrimed = true;
+  imuReadings(t, s.imu);
+
+  m_truth.push_back({t, m_bootId, m_sequence, s.deviceTime_us, angles, true});
+  emitFrame(protocol::encodeFrame(m_bootId, m_sequence++, s), true);
+}
+
+void SimulatedDevice::buildStatus() {
+  protocol::StatusPayload s{};
+  s.uptime_ms = deviceMicros() / 1000u;
+  s.rxBadFrames = m_rxBadFrames;
+  s.battery_mV = protocol::kBatteryNotWired_mV;
+  s.rate_hz = m_rate_hz;
+  s.alpha_q8 = m_alpha_q8;
+  s.maxSampleTime_us = m_maxSampleTime_us;
+  s.flags = protocol::kStatusImuBasePresent | protocol::kStatusImuPlatformPresent;
+  if (m_streaming) s.flags |= protocol::kStatusStreaming;
+  if (m_calibrationValid) s.flags |= protocol::kStatusCalibrationValid;
+  emitFrame(protocol::encodeFrame(m_bootId, m_sequence++, s));
+}
+
+SimulatedRecording simulateRecording(const SimulatorOptions& options, double seconds,
+                                     std::optional<double> disconnectAt_s, double disconnectFor_s) {
+  SimulatorOptions o = options;
+  o.scriptSeconds = seconds;
+  SimulatedDevice device(o);
+  SimulatedRecording r;
+  auto host = [&device](std::uint8_t token) {
+    for (auto c : {protocol::makeCommand(protocol::Command::Identify, token),
+                   protocol::makeCommand(protocol::Command::StartStreaming,
+                                         static_cast<std::uint8_t>(token + 1))}) {
+      device.receive(protocol::encodeCommand(c));
+    }
+  };
+  auto append = [&r](const std::vector<std::uint8_t>& b) {
+    r.bytes.insert(r.bytes.end(), b.begin(), b.end());
+  };
+  const auto end_us = static_cast<std::uint64_t>(std::llround(std::max(0.0, seconds) * 1e6));
+  host(1);
+  if (disconnectAt_s && *disconnectAt_s >= 0.0 && *disconnectAt_s * 1e6 < end_us) {
+    const auto down_us = static_cast<std::uint64_t>(std::llround(*disconnectAt_s * 1e6));
+    const auto up_us =
+        std::min(end_us, down_us + static_cast<std::uint64_t>(std::llround(disconnectFor_s * 1e6)));
+    append(device.advanceTo(down_us));
+    device.setLinkUp(false);
+    device.advanceTo(up_us);
+    device.setLinkUp(true);
+    device.reset();
+    host(3);
+  }
+  append(device.advanceTo(end_us));
+  r.truth = device.truth();
+  r.movements = device.script().movements();
+  return r;
+}
+
+}  // namespace turmell::acquisition
