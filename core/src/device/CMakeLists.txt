@@ -1,0 +1,22 @@
+target_sources(turmell_core PRIVATE
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/device/DeviceProfile.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/device/Ewma.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/device/Trilateration.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/device/PoseEstimator.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/device/Conditioning.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/device/NoiseStudy.h
+  DeviceLog.h
+  DeviceLog.cpp
+  DeviceProfile.cpp
+  Trilateration.cpp
+  PoseGeometry.cpp
+  PoseEstimator.cpp
+  Conditioning.cpp
+  NoiseStudy.cpp)
+
+# The prototype's profile travels inside the library (:/devices/prototype.json), so that the app
+# and the CLI work without any file.
+qt_add_resources(turmell_core turmell_device_profiles
+  PREFIX /devices
+  BASE ${PROJECT_SOURCE_DIR}/resources/devices
+  FILES ${PROJECT_SOURCE_DIR}/resources/devices/prototype.json)
