@@ -5,5 +5,6 @@ turmell_add_test(analysis_tests
     TwoAxisModelTest.cpp
     AxisFitTest.cpp
     MonteCarloTest.cpp
+    ManifoldTest.cpp
   LIBS Turmell::core
   TIMEOUT 300)

@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <QFile>
+
+#include "TestPaths.h"
 #include "turmell/analysis/Poses.h"
+#include "turmell/analysis/Simulator.h"
 
 namespace turmell::analysis {
 namespace {
@@ -70,6 +74,18 @@ TEST(PosesCsv, TooFewSamplesNamesTrialAndLines) {
   EXPECT_TRUE(e.contains("inversion") && e.contains("9–10")) << e.toStdString();
   const QString none = errorOf(rows("flexion", 5) + rows("inversion", 5));
   EXPECT_TRUE(none.contains("neutral") && none.contains("none")) << none.toStdString();
+}
+
+TEST(AnalysisData, StoredSessionIsTheSimulatorOutput) {
+  QFile f(test::dataPath("analysis/coupled-session.csv"));
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  const auto stored = std::get<std::vector<LabelledPose>>(parsePosesCsv(f.readAll()));
+  const auto fresh = simulateTrials(SimulationOptions{}).poses;
+  ASSERT_EQ(stored.size(), fresh.size());
+  for (std::size_t i = 0; i < stored.size(); ++i) {
+    EXPECT_EQ(stored[i].trial, fresh[i].trial);
+    EXPECT_LT((stored[i].points.C - fresh[i].points.C).norm(), 1e-9) << i;
+  }
 }
 
 }  // namespace

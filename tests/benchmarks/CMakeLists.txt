@@ -1,1 +1,2 @@
 turmell_add_benchmark(kinematics_benchmarks SOURCES KinematicsBenchmark.cpp LIBS Turmell::core)
+turmell_add_benchmark(analysis_benchmarks SOURCES AnalysisBenchmark.cpp LIBS Turmell::core)

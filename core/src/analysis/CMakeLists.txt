@@ -14,4 +14,6 @@ target_sources(turmell_core PRIVATE
   PoeSolver.cpp
   Simulator.cpp
   ${PROJECT_SOURCE_DIR}/core/include/turmell/analysis/CramerRao.h
-  CramerRao.cpp)
+  CramerRao.cpp
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/analysis/Manifold.h
+  Manifold.cpp)

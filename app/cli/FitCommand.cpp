@@ -1,0 +1,157 @@
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <cmath>
+
+#include "CliCommon.h"
+#include "Commands.h"
+#include "turmell/analysis/AxisFit.h"
+#include "turmell/analysis/Poses.h"
+
+namespace turmell::cli {
+namespace {
+
+QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
+
+QJsonObject axisJson(const analysis::AxisEstimate& a) {
+  QJsonObject o{{QStringLiteral("direction"), toJson(a.line.direction)},
+                {QStringLiteral("point"), toJson(a.line.point_mm)},
+                {QStringLiteral("plucker"), toJson(a.plucker.asVector())},
+                {QStringLiteral("direction_ci95_deg"), number(a.directionCi95_deg)},
+                {QStringLiteral("point_ci95_mm"), number(a.pointCi95_mm)},
+                {QStringLiteral("identifiable"), a.identifiable},
+                {QStringLiteral("range_deg"), number(a.range_deg)}};
+  if (!a.reason.isEmpty()) o.insert(QStringLiteral("reason"), a.reason);
+  return o;
+}
+
+QString vec(const Eigen::Vector3d& v, int decimals) {
+  return QStringLiteral("(%1, %2, %3)")
+      .arg(v.x(), 0, 'f', decimals)
+      .arg(v.y(), 0, 'f', decimals)
+      .arg(v.z(), 0, 'f', decimals);
+}
+
+QString ci(double v, const char* unit) {
+  return std::isfinite(v) ? QStringLiteral(" ±%1%2").arg(v, 0, 'f', 2).arg(QString::fromUtf8(unit))
+                          : QString();
+}
+
+QString axisText(const char* name, const analysis::AxisEstimate& a) {
+  QString t =
+      QStringLiteral("%1 axis: direction %2%3, sagittal point %4 mm%5\n")
+          .arg(QString::fromLatin1(name), vec(a.line.direction, 4), ci(a.directionCi95_deg, "°"),
+               vec(a.line.point_mm, 2), ci(a.pointCi95_mm, " mm"));
+  t += a.identifiable ? QStringLiteral("  identifiable (range %1°)\n").arg(a.range_deg, 0, 'f', 1)
+                      : QStringLiteral("  NOT identifiable: %1\n").arg(a.reason);
+  return t;
+}
+
+}  // namespace
+
+int runFit(const QStringList& arguments) {
+  const QString command = QStringLiteral("fit");
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral(
+      "Estimates the talocrural (TC) and subtalar (ST) axes and the range of motion from labelled "
+      "platform poses (paper §2.5.2). Input CSV columns: trial,A_x,A_y,A_z,B_x,B_y,B_z,C_x,C_y,C_z "
+      "with trial neutral, flexion or inversion; base frame, mm. Axis points are the "
+      "intersections with the sagittal plane y = 0; confidences are 95 %."));
+  const QCommandLineOption poses(QStringLiteral("poses"),
+                                 QStringLiteral("CSV file of labelled poses ('-' for stdin)."),
+                                 QStringLiteral("FILE"));
+  const QCommandLineOption method(QStringLiteral("method"),
+                                  QStringLiteral("poe (default) or circles."),
+                                  QStringLiteral("METHOD"), QStringLiteral("poe"));
+  const QCommandLineOption robust(QStringLiteral("robust"),
+                                  QStringLiteral("Down-weight outlier samples (Cauchy loss)."));
+  const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
+  parser.addOptions({poses, method, robust, json});
+  if (auto exit = parseOrExit(parser, arguments, command)) return *exit;
+  if (!parser.positionalArguments().isEmpty()) {
+    printError(
+        command,
+        QStringLiteral("unexpected argument \"%1\"").arg(parser.positionalArguments().first()));
+    return kExitUsage;
+  }
+  if (!parser.isSet(poses)) {
+    printError(command, QStringLiteral("--poses FILE is required"));
+    return kExitUsage;
+  }
+  const auto fitMethod = analysis::parseFitMethod(parser.value(method));
+  if (!fitMethod) {
+    printError(command,
+               QStringLiteral("--method \"%1\" is not poe or circles").arg(parser.value(method)));
+    return kExitUsage;
+  }
+
+  std::variant<std::vector<analysis::LabelledPose>, QString> loaded;
+  if (parser.value(poses) == QLatin1String("-")) {
+    QFile in;
+    if (!in.open(stdin, QIODevice::ReadOnly)) {
+      printError(command, QStringLiteral("cannot read standard input"));
+      return kExitDataError;
+    }
+    loaded = analysis::parsePosesCsv(in.readAll());
+    if (auto* m = std::get_if<QString>(&loaded)) *m = QStringLiteral("stdin: ") + *m;
+  } else {
+    loaded = analysis::loadPosesCsv(parser.value(poses));
+  }
+  if (auto* message = std::get_if<QString>(&loaded)) {
+    printError(command, *message);
+    return kExitDataError;
+  }
+  const auto& samples = std::get<std::vector<analysis::LabelledPose>>(loaded);
+
+  analysis::FitOptions options;
+  options.method = *fitMethod;
+  options.robustLoss = parser.isSet(robust);
+  const analysis::FitResult r = analysis::fitAnkleAxes(samples, options);
+  if (!r.ok()) {
+    printError(command, r.message);
+    return kExitDataError;
+  }
+
+  if (parser.isSet(json)) {
+    const QJsonObject rom{
+        {QStringLiteral("dorsiflexion_deg"), r.rom.dorsiflexion.value_deg},
+        {QStringLiteral("plantarflexion_deg"), r.rom.plantarflexion.value_deg},
+        {QStringLiteral("inversion_deg"), r.rom.inversion.value_deg},
+        {QStringLiteral("eversion_deg"), r.rom.eversion.value_deg},
+        {QStringLiteral("dorsiflexion_ci95_deg"), number(r.rom.dorsiflexion.ci95_deg)},
+        {QStringLiteral("plantarflexion_ci95_deg"), number(r.rom.plantarflexion.ci95_deg)},
+        {QStringLiteral("inversion_ci95_deg"), number(r.rom.inversion.ci95_deg)},
+        {QStringLiteral("eversion_ci95_deg"), number(r.rom.eversion.ci95_deg)}};
+    const QJsonObject out{{QStringLiteral("tc"), axisJson(r.tc)},
+                          {QStringLiteral("st"), axisJson(r.st)},
+                          {QStringLiteral("rom"), rom},
+                          {QStringLiteral("rms_mm"), r.rms_mm},
+                          {QStringLiteral("method"), analysis::fitMethodName(r.method)},
+                          {QStringLiteral("samples"), static_cast<int>(samples.size())},
+                          {QStringLiteral("converged"), r.solver.converged}};
+    printOut(QJsonDocument(out).toJson(QJsonDocument::Indented));
+    return kExitOk;
+  }
+
+  QString text = QStringLiteral("%1 fit of %2 samples (base frame, mm), RMS %3 mm\n")
+                     .arg(analysis::fitMethodName(r.method))
+                     .arg(samples.size())
+                     .arg(r.rms_mm, 0, 'f', 3);
+  text += axisText("TC", r.tc);
+  text += axisText("ST", r.st);
+  auto romLine = [](const char* name, const analysis::RomValue& v) {
+    return QStringLiteral("  %1 %2°%3\n")
+        .arg(QString::fromLatin1(name), -15)
+        .arg(v.value_deg, 0, 'f', 1)
+        .arg(ci(v.ci95_deg, "°"));
+  };
+  text += QStringLiteral("Range of motion:\n");
+  text += romLine("dorsiflexion", r.rom.dorsiflexion);
+  text += romLine("plantarflexion", r.rom.plantarflexion);
+  text += romLine("inversion", r.rom.inversion);
+  text += romLine("eversion", r.rom.eversion);
+  printOut(text);
+  return kExitOk;
+}
+
+}  // namespace turmell::cli

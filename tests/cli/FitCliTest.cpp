@@ -1,0 +1,130 @@
+#include <gtest/gtest.h>
+
+#include <QFile>
+#include <QJsonArray>
+#include <QTemporaryDir>
+
+#include "CliRunner.h"
+#include "turmell/analysis/AxisFit.h"
+#include "turmell/analysis/Poses.h"
+
+namespace turmell::test {
+namespace {
+
+const QString kSession = QStringLiteral("analysis/coupled-session.csv");
+
+Eigen::Vector3d vec3(const QJsonValue& v) {
+  const QJsonArray a = v.toArray();
+  return {a.at(0).toDouble(), a.at(1).toDouble(), a.at(2).toDouble()};
+}
+
+QString writeTemp(QTemporaryDir& dir, const QString& name, const QByteArray& text) {
+  QFile f(dir.filePath(name));
+  EXPECT_TRUE(f.open(QIODevice::WriteOnly));
+  f.write(text);
+  return f.fileName();
+}
+
+TEST(FitCli, JsonHasTheDocumentedKeysAndTheLibrarysNumbers) {
+  const CliResult r = runCli({"fit", "--poses", dataPath(kSession), "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.errLine().toStdString();
+  const QJsonObject o = r.json();
+  for (const char* axis : {"tc", "st"}) {
+    const QJsonObject a = o.value(QLatin1String(axis)).toObject();
+    EXPECT_EQ(a.value("direction").toArray().size(), 3) << axis;
+    EXPECT_EQ(a.value("point").toArray().size(), 3) << axis;
+    EXPECT_EQ(a.value("plucker").toArray().size(), 6) << axis;
+    EXPECT_TRUE(a.value("direction_ci95_deg").isDouble()) << axis;
+    EXPECT_TRUE(a.value("point_ci95_mm").isDouble()) << axis;
+    EXPECT_TRUE(a.value("identifiable").isBool()) << axis;
+    EXPECT_DOUBLE_EQ(vec3(a.value("point")).y(), 0.0) << axis;
+  }
+  const QJsonObject rom = o.value("rom").toObject();
+  for (const char* key :
+       {"dorsiflexion_deg", "plantarflexion_deg", "inversion_deg", "eversion_deg"})
+    EXPECT_TRUE(rom.value(QLatin1String(key)).isDouble()) << key;
+  EXPECT_TRUE(o.value("rms_mm").isDouble());
+  EXPECT_EQ(o.value("method").toString(), "poe");
+
+  const auto poses =
+      std::get<std::vector<analysis::LabelledPose>>(analysis::loadPosesCsv(dataPath(kSession)));
+  const analysis::FitResult lib = analysis::fitAnkleAxes(poses);
+  ASSERT_TRUE(lib.ok());
+  EXPECT_EQ(vec3(o.value("tc").toObject().value("direction")), lib.tc.line.direction);
+  EXPECT_EQ(vec3(o.value("st").toObject().value("point")), lib.st.line.point_mm);
+  EXPECT_EQ(o.value("rms_mm").toDouble(), lib.rms_mm);
+  EXPECT_EQ(rom.value("dorsiflexion_deg").toDouble(), lib.rom.dorsiflexion.value_deg);
+  EXPECT_TRUE(o.value("tc").toObject().value("identifiable").toBool());
+}
+
+TEST(FitCli, ReproducesItsOutputExactly) {
+  const CliResult a = runCli({"fit", "--poses", dataPath(kSession), "--json"});
+  const CliResult b = runCli({"fit", "--poses", dataPath(kSession), "--json"});
+  ASSERT_EQ(a.exitCode, 0);
+  EXPECT_EQ(a.out, b.out);
+}
+
+TEST(FitCli, CircleMethodAndStdinWork) {
+  QFile f(dataPath(kSession));
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  const CliResult r = runCli({"fit", "--poses", "-", "--method", "circles", "--json"}, f.readAll());
+  ASSERT_EQ(r.exitCode, 0) << r.errLine().toStdString();
+  const QJsonObject o = r.json();
+  EXPECT_EQ(o.value("method").toString(), "circles");
+  // The circle method has no confidence interval and says so.
+  EXPECT_TRUE(o.value("tc").toObject().value("direction_ci95_deg").isNull());
+  EXPECT_FALSE(o.value("tc").toObject().value("identifiable").toBool());
+}
+
+TEST(FitCli, TextOutputNamesAxesAndRom) {
+  const CliResult r = runCli({"fit", "--poses", dataPath(kSession)});
+  ASSERT_EQ(r.exitCode, 0) << r.errLine().toStdString();
+  const QString text = QString::fromUtf8(r.out);
+  for (const char* word : {"TC axis", "ST axis", "dorsiflexion", "eversion", "identifiable"})
+    EXPECT_TRUE(text.contains(QLatin1String(word))) << word << "\n" << text.toStdString();
+}
+
+TEST(FitCli, UsageErrorsExitWithTwo) {
+  const CliResult none = runCli({"fit"});
+  EXPECT_EQ(none.exitCode, 2);
+  EXPECT_TRUE(none.errLine().contains("--poses")) << none.errLine().toStdString();
+  const CliResult method = runCli({"fit", "--poses", dataPath(kSession), "--method", "lsq"});
+  EXPECT_EQ(method.exitCode, 2);
+  EXPECT_TRUE(method.errLine().contains("lsq"));
+}
+
+TEST(FitCli, DataErrorsNameTheFileOrLine) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const CliResult missing = runCli({"fit", "--poses", dir.filePath("none.csv")});
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_TRUE(missing.errLine().contains("none.csv"));
+
+  QFile f(dataPath(kSession));
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  QList<QByteArray> lines = f.readAll().split('\n');
+  QList<QByteArray> bad = lines;
+  bad[5] = "walking" + bad[5].mid(bad[5].indexOf(','));
+  const CliResult trial = runCli({"fit", "--poses", writeTemp(dir, "t.csv", bad.join('\n'))});
+  EXPECT_EQ(trial.exitCode, 1);
+  EXPECT_TRUE(trial.errLine().contains("line 6") && trial.errLine().contains("walking"))
+      << trial.errLine().toStdString();
+  EXPECT_EQ(trial.errLine().count('\n'), 0);
+
+  bad = lines;
+  bad[30] = "flexion,1,2,3";
+  const CliResult row = runCli({"fit", "--poses", writeTemp(dir, "r.csv", bad.join('\n'))});
+  EXPECT_EQ(row.exitCode, 1);
+  EXPECT_TRUE(row.errLine().contains("line 31")) << row.errLine().toStdString();
+
+  QByteArray few = lines[0] + '\n' + lines[1] + '\n';
+  for (int i = 21; i < 30; ++i) few += lines[i] + '\n';  // flexion
+  few += lines[100] + '\n' + lines[101] + '\n';          // two inversion samples
+  const CliResult count = runCli({"fit", "--poses", writeTemp(dir, "c.csv", few)});
+  EXPECT_EQ(count.exitCode, 1);
+  EXPECT_TRUE(count.errLine().contains("inversion") && count.errLine().contains("lines 12–13"))
+      << count.errLine().toStdString();
+}
+
+}  // namespace
+}  // namespace turmell::test
