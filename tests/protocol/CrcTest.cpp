@@ -13,7 +13,7 @@ namespace {
 
 std::uint32_t crcOf(const std::vector<std::uint8_t>& v) { return crc32c(v.data(), v.size()); }
 
-// Bit-at-a-time CRC-32C, the textbook definition, to check the nibble table against.
+// Bit-at-a-time CRC-32C, the textbook definition, to check the table against.
 std::uint32_t bitwiseCrc32c(const std::uint8_t* p, std::size_t n) {
   std::uint32_t c = 0xFFFFFFFFu;
   for (std::size_t i = 0; i < n; ++i) {
@@ -44,7 +44,7 @@ TEST(Crc32c, MatchesTheIscsiTestVectors) {
   EXPECT_EQ(crcOf(down), 0x113FDB5Cu);
 }
 
-TEST(Crc32c, NibbleTableAgreesWithBitwiseDefinition) {
+TEST(Crc32c, ByteTableAgreesWithBitwiseDefinition) {
   std::vector<std::uint8_t> data(300);
   std::uint32_t x = 12345;
   for (auto& b : data) {
