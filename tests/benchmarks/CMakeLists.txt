@@ -1,2 +1,3 @@
 turmell_add_benchmark(kinematics_benchmarks SOURCES KinematicsBenchmark.cpp LIBS Turmell::core)
 turmell_add_benchmark(analysis_benchmarks SOURCES AnalysisBenchmark.cpp LIBS Turmell::core)
+turmell_add_benchmark(storage_benchmarks SOURCES StorageBenchmark.cpp LIBS Turmell::core)

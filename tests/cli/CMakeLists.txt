@@ -3,3 +3,7 @@ turmell_add_test(cli_tests SOURCES CliRunner.h FkCliTest.cpp WorkspaceCliTest.cp
   FitCliTest.cpp
   LIBS Turmell::core)
 add_dependencies(cli_tests turmell-cli)
+
+# db check/backup/restore and export, against databases the storage library writes.
+turmell_add_test(storage_cli_tests SOURCES CliRunner.h DbCliTest.cpp LIBS Turmell::core)
+add_dependencies(storage_cli_tests turmell-cli)

@@ -1,0 +1,196 @@
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSqlError>
+#include <QSqlQuery>
+
+#include "CliCommon.h"
+#include "Commands.h"
+#include "turmell/storage/AuditLog.h"
+#include "turmell/storage/Backup.h"
+#include "turmell/storage/ClinicalRecords.h"
+#include "turmell/storage/Database.h"
+
+namespace turmell::cli {
+namespace {
+
+QCommandLineOption databaseOption() {
+  return QCommandLineOption(
+      QStringLiteral("database"),
+      QStringLiteral("SQLite file, or \"postgresql:host=H port=P dbname=D user=U password=W\" "
+                     "(default: %1).")
+          .arg(storage::DatabaseConfig::defaultSqlitePath()),
+      QStringLiteral("DB"));
+}
+
+std::optional<storage::DatabaseConfig> configFrom(const QCommandLineParser& parser,
+                                                  const QCommandLineOption& option,
+                                                  const QString& command) {
+  const QString value =
+      parser.isSet(option) ? parser.value(option) : storage::DatabaseConfig::defaultSqlitePath();
+  QString error;
+  auto config = storage::DatabaseConfig::fromString(value, &error);
+  if (!config) printError(command, QStringLiteral("--database: %1").arg(error));
+  return config;
+}
+
+int runCheck(const QStringList& arguments) {
+  const QString command = QStringLiteral("db check");
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral(
+      "Checks a Turmell database without changing it: SQLite integrity, schema version, the "
+      "audit log's hash chain, and every trial with its stored samples. Exit 1 if the file is "
+      "refused, damaged or its audit chain is broken."));
+  const QCommandLineOption database = databaseOption();
+  const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
+  parser.addOptions({database, json});
+  if (auto exit = parseOrExit(parser, arguments, command)) return *exit;
+  if (!parser.positionalArguments().isEmpty()) {
+    printError(
+        command,
+        QStringLiteral("unexpected argument \"%1\"").arg(parser.positionalArguments().first()));
+    return kExitUsage;
+  }
+  auto config = configFrom(parser, database, command);
+  if (!config) return kExitUsage;
+  if (config->backend == storage::Backend::Sqlite && !QFile::exists(config->sqlitePath)) {
+    printError(command, QStringLiteral("%1 does not exist").arg(config->sqlitePath));
+    return kExitDataError;
+  }
+
+  storage::OpenOptions options;
+  options.migrate = false;
+  options.recoverInterrupted = false;
+  options.checkIntegrity = false;  // the full integrity check below reports instead
+  options.backupBeforeMigration = false;
+  storage::OpenReport report;
+  auto db = storage::Database::open(*config, options, &report);
+  if (!db) {
+    printError(command, report.message);
+    return kExitDataError;
+  }
+
+  QString integrity = QStringLiteral("ok");
+  if (db->backend() == storage::Backend::Sqlite) {
+    QSqlQuery q(db->connection());
+    if (!q.exec(QStringLiteral("PRAGMA integrity_check(20)"))) {
+      integrity = q.lastError().text();
+    } else {
+      QStringList problems;
+      while (q.next()) problems << q.value(0).toString();
+      integrity = problems.join(QStringLiteral("; "));
+    }
+  }
+  const storage::ChainReport chain = storage::verifyAuditChain(*db);
+  storage::ClinicalRecords records(*db);
+  const auto trials = records.trialSummaries();
+  const bool healthy = integrity == QLatin1String("ok") && chain.ok;
+
+  if (parser.isSet(json)) {
+    QJsonArray list;
+    for (const storage::TrialSummary& t : trials) {
+      list.append(QJsonObject{{QStringLiteral("id"), t.trial.id},
+                              {QStringLiteral("session"), t.trial.sessionId},
+                              {QStringLiteral("kind"), storage::toString(t.trial.kind)},
+                              {QStringLiteral("status"), storage::toString(t.trial.status)},
+                              {QStringLiteral("samples"), t.storedSamples},
+                              {QStringLiteral("last_host_time_ms"),
+                               t.lastHostTime_ms ? QJsonValue(*t.lastHostTime_ms) : QJsonValue()}});
+    }
+    const QJsonObject out{
+        {QStringLiteral("integrity"), integrity},
+        {QStringLiteral("schema_version"), db->schemaVersion()},
+        {QStringLiteral("audit_chain"), chain.ok ? QStringLiteral("ok") : chain.message},
+        {QStringLiteral("audit_entries"), chain.sealed},
+        {QStringLiteral("audit_unsealed"), chain.unsealed},
+        {QStringLiteral("audit_head"), chain.headHash},
+        {QStringLiteral("trials"), list}};
+    printOut(QJsonDocument(out).toJson(QJsonDocument::Indented));
+  } else {
+    QString text = QStringLiteral(
+                       "database: %1\nschema version: %2\nintegrity: %3\naudit "
+                       "chain: %4 (%5 entries, %6 not yet sealed, head %7)\n")
+                       .arg(config->describe())
+                       .arg(db->schemaVersion())
+                       .arg(integrity, chain.ok ? QStringLiteral("ok") : chain.message)
+                       .arg(chain.sealed)
+                       .arg(chain.unsealed)
+                       .arg(chain.headHash.left(16));
+    text += QStringLiteral("trials: %1\n").arg(trials.size());
+    for (const storage::TrialSummary& t : trials)
+      text += QStringLiteral("  trial %1 (session %2): %3, %4, %5 samples\n")
+                  .arg(t.trial.id)
+                  .arg(t.trial.sessionId)
+                  .arg(storage::toString(t.trial.kind), storage::toString(t.trial.status))
+                  .arg(t.storedSamples);
+    printOut(text);
+  }
+  if (!healthy) {
+    printError(command, integrity != QLatin1String("ok")
+                            ? QStringLiteral("%1 is damaged: %2").arg(config->describe(), integrity)
+                            : chain.message);
+    return kExitDataError;
+  }
+  return kExitOk;
+}
+
+int runBackupOrRestore(const QStringList& arguments, bool restore) {
+  const QString command = restore ? QStringLiteral("db restore") : QStringLiteral("db backup");
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      restore ? QStringLiteral("Restores an SQLite backup over the database (the replaced file is "
+                               "kept as <DB>.before-restore). Close Turmell first.")
+              : QStringLiteral("Writes a consistent copy of the SQLite database through SQLite's "
+                               "backup API, also while a capture is running."));
+  const QCommandLineOption database = databaseOption();
+  const QCommandLineOption file(restore ? QStringLiteral("from") : QStringLiteral("to"),
+                                QStringLiteral("The backup file."), QStringLiteral("FILE"));
+  parser.addOptions({database, file});
+  if (auto exit = parseOrExit(parser, arguments, command)) return *exit;
+  if (!parser.isSet(file)) {
+    printError(command, QStringLiteral("--%1 FILE is required").arg(file.names().first()));
+    return kExitUsage;
+  }
+  auto config = configFrom(parser, database, command);
+  if (!config) return kExitUsage;
+  if (config->backend != storage::Backend::Sqlite) {
+    printError(command, QStringLiteral("PostgreSQL databases are backed up with pg_dump"));
+    return kExitUsage;
+  }
+  const storage::BackupReport r =
+      restore ? storage::restoreDatabase(parser.value(file), config->sqlitePath)
+              : storage::backupFile(config->sqlitePath, parser.value(file));
+  if (!r.ok) {
+    printError(command, r.message);
+    return kExitDataError;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int runDb(const QStringList& arguments) {
+  const QString sub = arguments.value(1);
+  QStringList rest = arguments.mid(2);
+  rest.prepend(QStringLiteral("db ") + sub);
+  if (sub == QLatin1String("check")) return runCheck(rest);
+  if (sub == QLatin1String("backup")) return runBackupOrRestore(rest, false);
+  if (sub == QLatin1String("restore")) return runBackupOrRestore(rest, true);
+  if (sub == QLatin1String("--help") || sub == QLatin1String("-h")) {
+    printOut(
+        QStringLiteral("Usage: turmell-cli db check|backup|restore [options]\n"
+                       "  check    verify integrity, schema, audit chain; list trials\n"
+                       "  backup   --to FILE: online backup through SQLite's backup API\n"
+                       "  restore  --from FILE: restore a checked backup\n"));
+    return kExitOk;
+  }
+  printError(QStringLiteral("db"),
+             sub.isEmpty() ? QStringLiteral("no subcommand given (check, backup, restore)")
+                           : QStringLiteral("unknown subcommand \"%1\" (check, backup, "
+                                            "restore)")
+                                 .arg(sub));
+  return kExitUsage;
+}
+
+}  // namespace turmell::cli

@@ -1,0 +1,153 @@
+#include <QDateTime>
+#include <QFile>
+#include <QSaveFile>
+#include <QTextStream>
+
+#include "CliCommon.h"
+#include "Commands.h"
+#include "turmell/Version.h"
+#include "turmell/storage/ClinicalRecords.h"
+#include "turmell/storage/Database.h"
+
+namespace turmell::cli {
+namespace {
+
+QString number(double v) { return QString::number(v, 'g', 17); }
+
+QString header(const storage::Patient& patient, const storage::Session& session) {
+  return QStringLiteral(
+             "# Turmell export: session %1, patient %2 (%3), %4 ankle, started %5\n"
+             "# exported %6 by turmell-cli %7\n")
+      .arg(session.id)
+      .arg(patient.identifier, patient.name, storage::toString(session.side),
+           session.startedAt.toString(Qt::ISODate),
+           QDateTime::currentDateTimeUtc().toString(Qt::ISODate), QLatin1String(kVersion));
+}
+
+bool writeFile(const QString& path, const QString& text, const QString& command) {
+  QSaveFile f(path);
+  if (!f.open(QIODevice::WriteOnly) || f.write(text.toUtf8()) < 0 || !f.commit()) {
+    printError(command, QStringLiteral("cannot write %1: %2").arg(path, f.errorString()));
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int runExport(const QStringList& arguments) {
+  const QString command = QStringLiteral("export");
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral(
+      "Writes a session's stored data as CSV with the units in a header comment. --poses: the "
+      "platform vertices A, B, C (mm, device base frame) in the input format of 'turmell-cli "
+      "fit', from the complete and interrupted trials (rejected trials and unsolved poses left "
+      "out). --frames: every raw sample as received."));
+  const QCommandLineOption database(QStringLiteral("database"),
+                                    QStringLiteral("SQLite file or postgresql:... settings."),
+                                    QStringLiteral("DB"));
+  const QCommandLineOption session(QStringLiteral("session"), QStringLiteral("Session id."),
+                                   QStringLiteral("ID"));
+  const QCommandLineOption poses(QStringLiteral("poses"), QStringLiteral("Poses CSV to write."),
+                                 QStringLiteral("FILE"));
+  const QCommandLineOption frames(QStringLiteral("frames"),
+                                  QStringLiteral("Raw samples CSV to write."),
+                                  QStringLiteral("FILE"));
+  parser.addOptions({database, session, poses, frames});
+  if (auto exit = parseOrExit(parser, arguments, command)) return *exit;
+  if (!parser.isSet(session)) {
+    printError(command, QStringLiteral("--session ID is required"));
+    return kExitUsage;
+  }
+  bool ok = false;
+  const qint64 sessionId = parser.value(session).toLongLong(&ok);
+  if (!ok || sessionId <= 0) {
+    printError(command,
+               QStringLiteral("--session \"%1\" is not a session id").arg(parser.value(session)));
+    return kExitUsage;
+  }
+  if (!parser.isSet(poses) && !parser.isSet(frames)) {
+    printError(command,
+               QStringLiteral("nothing to export: give --poses FILE and/or --frames FILE"));
+    return kExitUsage;
+  }
+  QString error;
+  const QString where = parser.isSet(database) ? parser.value(database)
+                                               : storage::DatabaseConfig::defaultSqlitePath();
+  auto config = storage::DatabaseConfig::fromString(where, &error);
+  if (!config) {
+    printError(command, QStringLiteral("--database: %1").arg(error));
+    return kExitUsage;
+  }
+  if (config->backend == storage::Backend::Sqlite && !QFile::exists(config->sqlitePath)) {
+    printError(command, QStringLiteral("%1 does not exist").arg(config->sqlitePath));
+    return kExitDataError;
+  }
+  storage::OpenReport report;
+  auto db = storage::Database::open(*config, &report);
+  if (!db) {
+    printError(command, report.message);
+    return kExitDataError;
+  }
+  storage::ClinicalRecords records(*db);
+  const auto s = records.session(sessionId);
+  if (!s) {
+    printError(command, QStringLiteral("session %1 does not exist").arg(sessionId));
+    return kExitDataError;
+  }
+  const storage::Patient patient = records.patient(s->patientId).value_or(storage::Patient{});
+  const auto trials = records.trialsOfSession(sessionId);
+
+  if (parser.isSet(poses)) {
+    QString text = header(patient, *s);
+    text += QStringLiteral(
+        "# poses: platform vertices A, B, C in mm, device base frame; trial = trial kind\n"
+        "trial,A_x,A_y,A_z,B_x,B_y,B_z,C_x,C_y,C_z\n");
+    int rows = 0;
+    for (const storage::Trial& t : trials) {
+      if (t.status == storage::TrialStatus::Rejected) continue;
+      for (const storage::PoseRecord& p : records.poses(t.id)) {
+        if (p.status != storage::PoseStatus::Ok) continue;
+        text += storage::toString(t.kind);
+        for (const Eigen::Vector3d* v : {&p.A_mm, &p.B_mm, &p.C_mm})
+          for (int i = 0; i < 3; ++i) text += QLatin1Char(',') + number((*v)[i]);
+        text += QLatin1Char('\n');
+        ++rows;
+      }
+    }
+    if (!writeFile(parser.value(poses), text, command)) return kExitDataError;
+    if (rows == 0)
+      printError(command, QStringLiteral("warning: session %1 has no usable poses").arg(sessionId));
+  }
+  if (parser.isSet(frames)) {
+    QString text = header(patient, *s);
+    text += QStringLiteral(
+        "# frames: device_seq (unwrapped frame counter), device_time_us (us since device "
+        "boot), host_time_ms (ms since 1970-01-01T00:00Z), count_0..6 (ADC counts), imu1/imu2 "
+        "accel in m/s^2 and gyro in deg/s, raw_frame (hex bytes as received)\n");
+    text += QStringLiteral(
+        "trial_id,trial,status,device_seq,device_time_us,host_time_ms,count_0,count_1,count_2,"
+        "count_3,count_4,count_5,count_6,imu1_ax_mps2,imu1_ay_mps2,imu1_az_mps2,imu1_gx_dps,"
+        "imu1_gy_dps,imu1_gz_dps,imu2_ax_mps2,imu2_ay_mps2,imu2_az_mps2,imu2_gx_dps,imu2_gy_dps,"
+        "imu2_gz_dps,raw_frame\n");
+    for (const storage::Trial& t : trials) {
+      for (const storage::RawSample& r : records.samples(t.id)) {
+        text += QStringLiteral("%1,%2,%3,%4,%5,%6")
+                    .arg(t.id)
+                    .arg(storage::toString(t.kind), storage::toString(t.status))
+                    .arg(r.deviceSequence)
+                    .arg(r.deviceTime_us)
+                    .arg(r.hostTime_ms);
+        for (qint32 c : r.counts) text += QLatin1Char(',') + QString::number(c);
+        for (const Eigen::Vector3d* v :
+             {&r.imu1Accel_mps2, &r.imu1Gyro_dps, &r.imu2Accel_mps2, &r.imu2Gyro_dps})
+          for (int i = 0; i < 3; ++i) text += QLatin1Char(',') + number((*v)[i]);
+        text += QLatin1Char(',') + QString::fromLatin1(r.rawFrame.toHex()) + QLatin1Char('\n');
+      }
+    }
+    if (!writeFile(parser.value(frames), text, command)) return kExitDataError;
+  }
+  return kExitOk;
+}
+
+}  // namespace turmell::cli

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <QString>
+#include <optional>
+#include <vector>
+
+#include "turmell/storage/Database.h"
+#include "turmell/storage/Records.h"
+
+// The repository of the clinical records over one Database connection. Every write runs in its
+// own audited transaction (see Database::write). Reads return empty results on a database error
+// and log it (category turmell.storage); writes return the error message.
+namespace turmell::storage {
+
+// The outcome of a write: the new or changed row's id, or a one-line message.
+struct WriteResult {
+  qint64 id = 0;
+  QString error;
+  bool ok() const { return error.isEmpty(); }
+  explicit operator bool() const { return ok(); }
+};
+
+struct TrialSummary {
+  Trial trial;
+  qint64 storedSamples = 0;               // rows in samples
+  std::optional<qint64> lastHostTime_ms;  // host time of the last stored sample
+};
+
+class ClinicalRecords {
+ public:
+  explicit ClinicalRecords(Database& db) : m_db(db) {}
+
+  Database& database() { return m_db; }
+
+  // Patients. `search` matches name or identifier, case-insensitively, anywhere.
+  WriteResult addPatient(const Patient& p);
+  WriteResult updatePatient(const Patient& p);
+  WriteResult removePatient(qint64 id);  // with its sessions, trials and results
+  std::optional<Patient> patient(qint64 id);
+  std::optional<Patient> patientByIdentifier(const QString& identifier);
+  std::vector<Patient> patients(const QString& search = {});
+
+  // Examiners and devices; find-or-create by their unique name / serial.
+  WriteResult addExaminer(const Examiner& e);
+  WriteResult ensureExaminer(const QString& name);
+  std::vector<Examiner> examiners();
+  WriteResult addDevice(const Device& d);
+  WriteResult ensureDevice(const QString& serial, const QString& profile = {});
+  std::vector<Device> devices();
+
+  WriteResult addCalibration(const Calibration& c);
+  std::optional<Calibration> calibration(qint64 id);
+  std::vector<Calibration> calibrationsOfDevice(qint64 deviceId);
+
+  // Sessions of a patient, newest first.
+  WriteResult addSession(const Session& s);
+  WriteResult updateSession(const Session& s);
+  WriteResult removeSession(qint64 id);
+  std::optional<Session> session(qint64 id);
+  std::vector<Session> sessionsOfPatient(qint64 patientId);
+
+  WriteResult addRegistration(const Registration& r);
+  std::vector<Registration> registrationsOfSession(qint64 sessionId);
+
+  // Trials of a session in start order. beginTrial() creates a "recording" trial with a capture
+  // lease held by this process; CaptureWriter fills it and ends it.
+  WriteResult beginTrial(qint64 sessionId, TrialKind kind, qint64 startedAt_ms);
+  WriteResult updateTrial(const Trial& t);  // status (e.g. rejected) and notes
+  std::optional<Trial> trial(qint64 id);
+  std::vector<Trial> trialsOfSession(qint64 sessionId);
+  std::vector<TrialSummary> trialSummaries();  // every trial, with stored sample counts
+
+  std::vector<RawSample> samples(qint64 trialId);
+  std::vector<PoseRecord> poses(qint64 trialId);
+
+  WriteResult addResult(const Result& r);
+  std::vector<Result> resultsOfSession(qint64 sessionId);
+
+  QString lastReadError() const { return m_lastReadError; }
+
+ private:
+  Database& m_db;
+  QString m_lastReadError;
+};
+
+}  // namespace turmell::storage

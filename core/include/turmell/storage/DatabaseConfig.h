@@ -1,0 +1,50 @@
+#pragma once
+
+#include <QString>
+#include <optional>
+
+// Where the clinical records live: an SQLite file (the embedded default) or a PostgreSQL server
+// shared by several workstations.
+namespace turmell::storage {
+
+enum class Backend { Sqlite, Postgres };
+
+struct DatabaseConfig {
+  Backend backend = Backend::Sqlite;
+
+  // SQLite: the database file.
+  QString sqlitePath;
+
+  // PostgreSQL: libpq-style settings. `pgSchema` (optional) is created if missing and put first
+  // on the search path, so that several Turmell databases (or test runs) can share one server
+  // database.
+  QString pgHost = QStringLiteral("127.0.0.1");
+  int pgPort = 5432;
+  QString pgDatabase;
+  QString pgUser;
+  QString pgPassword;
+  QString pgSchema;
+
+  // Who is writing, for the audit log ("examiner name", "turmell-cli capture"). Empty: the
+  // operating-system user name.
+  QString actor;
+
+  // A human-readable description for messages (never contains the password).
+  QString describe() const;
+
+  // An SQLite file at `path`.
+  static DatabaseConfig sqlite(const QString& path);
+
+  // Parses the value of a --database option: "postgresql:host=H port=P dbname=D user=U
+  // password=W [schema=S]" (also "pg:") selects PostgreSQL; anything else is an SQLite path.
+  // Returns no value (and sets `error`) for a malformed PostgreSQL setting.
+  static std::optional<DatabaseConfig> fromString(const QString& text, QString* error = nullptr);
+
+  // Parses libpq-style "key=value key=value" settings into a PostgreSQL configuration.
+  static std::optional<DatabaseConfig> postgres(const QString& settings, QString* error = nullptr);
+
+  // The default SQLite file in the platform's application data location.
+  static QString defaultSqlitePath();
+};
+
+}  // namespace turmell::storage

@@ -1,0 +1,8 @@
+# Qt item models over the clinical records (QAbstractItemModel is Qt Core).
+target_sources(turmell_core PRIVATE
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/model/PatientListModel.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/model/SessionListModel.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/model/TrialListModel.h
+  PatientListModel.cpp
+  SessionListModel.cpp
+  TrialListModel.cpp)

@@ -1,0 +1,24 @@
+# Clinical records: SQLite (embedded default) and PostgreSQL through Qt SQL; SQLite's C API only
+# for the online backup.
+# (Plain variables: an imported target found here would not be visible where turmell_core lives.)
+find_package(SQLite3 REQUIRED)
+target_include_directories(turmell_core PRIVATE ${SQLite3_INCLUDE_DIRS})
+target_link_libraries(turmell_core PRIVATE ${SQLite3_LIBRARIES})
+target_sources(turmell_core PRIVATE
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/AuditLog.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/Backup.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/CaptureWriter.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/ClinicalRecords.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/Database.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/DatabaseConfig.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/Records.h
+  AuditLog.cpp
+  Backup.cpp
+  CaptureWriter.cpp
+  ClinicalRecords.cpp
+  Database.cpp
+  DatabaseConfig.cpp
+  Records.cpp
+  Schema.cpp
+  Schema.h
+  SqlUtil.h)

@@ -1,0 +1,792 @@
+#include "turmell/storage/ClinicalRecords.h"
+
+#include <QCoreApplication>
+#include <QSqlQuery>
+#include <QSqlRecord>
+#include <QSysInfo>
+
+#include "SqlUtil.h"
+
+#ifdef Q_OS_UNIX
+#include <unistd.h>
+#endif
+
+namespace turmell::storage {
+namespace {
+
+QVariant isoDateTime(const QDateTime& t) {
+  return t.isValid() ? QVariant(t.toUTC().toString(Qt::ISODateWithMs)) : QVariant();
+}
+
+QDateTime fromIso(const QVariant& v) {
+  if (v.isNull()) return {};
+  QDateTime t = QDateTime::fromString(v.toString(), Qt::ISODateWithMs);
+  if (!t.isValid()) t = QDateTime::fromString(v.toString(), Qt::ISODate);
+  return t.toUTC();
+}
+
+QVariant isoDate(const QDate& d) {
+  return d.isValid() ? QVariant(d.toString(Qt::ISODate)) : QVariant();
+}
+
+void bindVector(QSqlQuery& q, const Eigen::Vector3d& v) {
+  for (int i = 0; i < 3; ++i) q.addBindValue(v[i]);
+}
+
+Eigen::Vector3d vectorAt(const QSqlQuery& q, int first) {
+  return {q.value(first).toDouble(), q.value(first + 1).toDouble(), q.value(first + 2).toDouble()};
+}
+
+// INSERT ... RETURNING id (SQLite ≥ 3.35 and PostgreSQL).
+bool insertReturningId(QSqlQuery& q, qint64* id, QString* error) {
+  if (!q.exec()) {
+    if (error) *error = sql::errorText(q);
+    qCDebug(lcStorage) << "insert failed:" << sql::errorText(q) << q.lastQuery().left(300);
+    return false;
+  }
+  if (!q.next()) {
+    if (error) *error = QStringLiteral("no id returned");
+    return false;
+  }
+  *id = q.value(0).toLongLong();
+  q.finish();
+  return true;
+}
+
+// A friendlier message for the constraint failures users can cause.
+QString explain(const QString& message, const QString& what) {
+  const QString m = message.toLower();
+  if (m.contains(QLatin1String("unique")) || m.contains(QLatin1String("duplicate key")))
+    return QStringLiteral("%1 already exists").arg(what);
+  if (m.contains(QLatin1String("foreign key")))
+    return QStringLiteral("%1 refers to a record that does not exist").arg(what);
+  return message;
+}
+
+const char* kPatientColumns = "id, identifier, name, birth_date, sex, height_mm, weight_kg, notes";
+
+Patient patientFrom(const QSqlQuery& q) {
+  Patient p;
+  p.id = q.value(0).toLongLong();
+  p.identifier = q.value(1).toString();
+  p.name = q.value(2).toString();
+  if (!q.value(3).isNull()) p.birthDate = QDate::fromString(q.value(3).toString(), Qt::ISODate);
+  p.sex = sexFromString(q.value(4).toString()).value_or(Sex::Unknown);
+  p.height_mm = sql::optDouble(q.value(5));
+  p.weight_kg = sql::optDouble(q.value(6));
+  p.notes = q.value(7).toString();
+  return p;
+}
+
+void bindPatient(QSqlQuery& q, const Patient& p) {
+  q.addBindValue(p.identifier);
+  q.addBindValue(p.name.trimmed());
+  q.addBindValue(isoDate(p.birthDate));
+  q.addBindValue(toString(p.sex));
+  q.addBindValue(sql::opt(p.height_mm));
+  q.addBindValue(sql::opt(p.weight_kg));
+  q.addBindValue(sql::textOrNull(p.notes));
+}
+
+const char* kSessionColumns =
+    "id, patient_id, side, started_at, examiner_id, device_id, calibration_id, notes";
+
+Session sessionFrom(const QSqlQuery& q) {
+  Session s;
+  s.id = q.value(0).toLongLong();
+  s.patientId = q.value(1).toLongLong();
+  s.side = sideFromString(q.value(2).toString()).value_or(Side::Left);
+  s.startedAt = fromIso(q.value(3));
+  s.examinerId = sql::optInt(q.value(4));
+  s.deviceId = sql::optInt(q.value(5));
+  s.calibrationId = sql::optInt(q.value(6));
+  s.notes = q.value(7).toString();
+  return s;
+}
+
+const char* kTrialColumns =
+    "id, session_id, kind, started_at_ms, ended_at_ms, status, sample_count, notes";
+
+Trial trialFrom(const QSqlQuery& q) {
+  Trial t;
+  t.id = q.value(0).toLongLong();
+  t.sessionId = q.value(1).toLongLong();
+  t.kind = trialKindFromString(q.value(2).toString()).value_or(TrialKind::Neutral);
+  t.startedAt_ms = q.value(3).toLongLong();
+  t.endedAt_ms = sql::optInt(q.value(4));
+  t.status = trialStatusFromString(q.value(5).toString()).value_or(TrialStatus::Recording);
+  t.sampleCount = q.value(6).toLongLong();
+  t.notes = q.value(7).toString();
+  return t;
+}
+
+qint64 processId() {
+#ifdef Q_OS_UNIX
+  return static_cast<qint64>(::getpid());
+#else
+  return QCoreApplication::applicationPid();
+#endif
+}
+
+}  // namespace
+
+// ---- patients -----------------------------------------------------------------------------
+
+WriteResult ClinicalRecords::addPatient(const Patient& p) {
+  WriteResult r;
+  r.error = validate(p);
+  if (!r.ok()) return r;
+  m_db.write(
+      [&](QSqlDatabase& db, QString* error) {
+        QSqlQuery q(db);
+        q.prepare(QStringLiteral(
+            "INSERT INTO patients (identifier, name, birth_date, sex, height_mm, weight_kg, "
+            "notes) VALUES (?, ?, ?, ?, ?, ?, ?) RETURNING id"));
+        bindPatient(q, p);
+        if (insertReturningId(q, &r.id, error)) return true;
+        *error =
+            explain(*error, QStringLiteral("a patient with identifier \"%1\"").arg(p.identifier));
+        return false;
+      },
+      &r.error);
+  return r;
+}
+
+WriteResult ClinicalRecords::updatePatient(const Patient& p) {
+  WriteResult r{p.id, validate(p)};
+  if (!r.ok()) return r;
+  m_db.write(
+      [&](QSqlDatabase& db, QString* error) {
+        QSqlQuery q(db);
+        q.prepare(QStringLiteral(
+            "UPDATE patients SET identifier = ?, name = ?, birth_date = ?, sex = ?, height_mm = "
+            "?, weight_kg = ?, notes = ? WHERE id = ?"));
+        bindPatient(q, p);
+        q.addBindValue(p.id);
+        if (!sql::execPrepared(q, error)) {
+          *error =
+              explain(*error, QStringLiteral("a patient with identifier \"%1\"").arg(p.identifier));
+          return false;
+        }
+        if (q.numRowsAffected() != 1) {
+          *error = QStringLiteral("patient %1 does not exist").arg(p.id);
+          return false;
+        }
+        return true;
+      },
+      &r.error);
+  return r;
+}
+
+WriteResult ClinicalRecords::removePatient(qint64 id) {
+  WriteResult r{id, {}};
+  m_db.write(
+      [&](QSqlDatabase& db, QString* error) {
+        QSqlQuery q(db);
+        q.prepare(QStringLiteral("DELETE FROM patients WHERE id = ?"));
+        q.addBindValue(id);
+        if (!sql::execPrepared(q, error)) return false;
+        if (q.numRowsAffected() != 1) {
+          *error = QStringLiteral("patient %1 does not exist").arg(id);
+          return false;
+        }
+        return true;
+      },
+      &r.error);
+  return r;
+}
+
+std::optional<Patient> ClinicalRecords::patient(qint64 id) {
+  QSqlQuery q(m_db.connection());
+  q.prepare(
+      QStringLiteral("SELECT %1 FROM patients WHERE id = ?").arg(QLatin1String(kPatientColumns)));
+  q.addBindValue(id);
+  if (!q.exec()) {
+    m_lastReadError = sql::errorText(q);
+    return std::nullopt;
+  }
+  if (!q.next()) return std::nullopt;
+  return patientFrom(q);
+}
+
+std::optional<Patient> ClinicalRecords::patientByIdentifier(const QString& identifier) {
+  QSqlQuery q(m_db.connection());
+  q.prepare(QStringLiteral("SELECT %1 FROM patients WHERE identifier = ?")
+                .arg(QLatin1String(kPatientColumns)));
+  q.addBindValue(identifier);
+  if (!q.exec()) {
+    m_lastReadError = sql::errorText(q);
+    return std::nullopt;
+  }
+  if (!q.next()) return std::nullopt;
+  return patientFrom(q);
+}
+
+std::vector<Patient> ClinicalRecords::patients(const QString& search) {
+  std::vector<Patient> out;
+  QSqlQuery q(m_db.connection());
+  q.setForwardOnly(true);
+  if (search.trimmed().isEmpty()) {
+    q.prepare(QStringLiteral("SELECT %1 FROM patients ORDER BY name, id")
+                  .arg(QLatin1String(kPatientColumns)));
+  } else {
+    q.prepare(
+        QStringLiteral("SELECT %1 FROM patients WHERE LOWER(name) LIKE ? OR LOWER(identifier) "
+                       "LIKE ? ORDER BY name, id")
+            .arg(QLatin1String(kPatientColumns)));
+    QString pattern = search.trimmed().toLower();
+    pattern.replace(QLatin1Char('%'), QString()).replace(QLatin1Char('_'), QString());
+    pattern = QLatin1Char('%') + pattern + QLatin1Char('%');
+    q.addBindValue(pattern);
+    q.addBindValue(pattern);
+  }
+  if (!q.exec()) {
+    m_lastReadError = sql::errorText(q);
+    qCWarning(lcStorage) << "patients:" << m_lastReadError;
+    return out;
+  }
+  while (q.next()) out.push_back(patientFrom(q));
+  return out;
+}
+
+// ---- examiners and devices ----------------------------------------------------------------
+
+WriteResult ClinicalRecords::addExaminer(const Examiner& e) {
+  WriteResult r;
+  if (e.name.trimmed().isEmpty())
+    return {0, QStringLiteral("the examiner's name must not be empty")};
+  m_db.write(
+      [&](QSqlDatabase& db, QString* error) {
+        QSqlQuery q(db);
+        q.prepare(QStringLiteral("INSERT INTO examiners (name) VALUES (?) RETURNING id"));
+        q.addBindValue(e.name.trimmed());
+        if (insertReturningId(q, &r.id, error)) return true;
+        *error = explain(*error, QStringLiteral("examiner \"%1\"").arg(e.name));
+        return false;
+      },
+      &r.error);
+  return r;
+}
+
+WriteResult ClinicalRecords::ensureExaminer(const QString& name) {
+  for (const Examiner& e : examiners())
+    if (e.name == name.trimmed()) return {e.id, {}};
+  return addExaminer({0, name});
+}
+
+std::vector<Examiner> ClinicalRecords::examiners() {
+  std::vector<Examiner> out;
+  QSqlQuery q(m_db.connection());
+  if (!q.exec(QStringLiteral("SELECT id, name FROM examiners ORDER BY name"))) {
+    m_lastReadError = sql::errorText(q);
+    return out;
+  }
+  while (q.next()) out.push_back({q.value(0).toLongLong(), q.value(1).toString()});
+  return out;
+}
+
+WriteResult ClinicalRecords::addDevice(const Device& d) {
+  WriteResult r;
+  if (d.serial.trimmed().isEmpty())
+    return {0, QStringLiteral("the device serial must not be empty")};
+  m_db.write(
+      [&](QSqlDatabase& db, QString* error) {
+        QSqlQuery q(db);
+        q.prepare(
+            QStringLiteral("INSERT INTO devices (serial, profile) VALUES (?, ?) RETURNING id"));
+        q.addBindValue(d.serial.trimmed());
+        q.addBindValue(sql::textOrNull(d.profile));
+        if (insertReturningId(q, &r.id, error)) return true;
+        *error = explain(*error, QStringLiteral("device \"%1\"").arg(d.serial));
+        return false;
+      },
+      &r.error);
+  return r;
+}
+
+WriteResult ClinicalRecords::ensureDevice(const QString& serial, const QString& profile) {
+  for (const Device& d : devices())
+    if (d.serial == serial.trimmed()) return {d.id, {}};
+  return addDevice({0, serial, profile});
+}
+
+std::vector<Device> ClinicalRecords::devices() {
+  std::vector<Device> out;
+  QSqlQuery q(m_db.connection());
+  if (!q.exec(QStringLiteral("SELECT id, serial, profile FROM devices ORDER BY serial"))) {
+    m_lastReadError = sql::errorText(q);
+    return out;
+  }
+  while (q.next())
+    out.push_back({q.value(0).toLongLong(), q.value(1).toString(), q.value(2).toString()});
+  return out;
+}
+
+// ---- calibrations -------------------------------------------------------------------------
+
+WriteResult ClinicalRecords::addCalibration(const Calibration& c) {
+  WriteResult r;
+  if (c.deviceId <= 0) return {0, QStringLiteral("the calibration has no device")};
+  if (!c.calibratedAt.isValid()) return {0, QStringLiteral("the calibration has no date")};
+  m_db.write(
+      [&](QSqlDatabase& db, QString* error) {
+        QSqlQuery q(db);
+        q.prepare(QStringLiteral(
+            "INSERT INTO calibrations (device_id, examiner_id, calibrated_at, rms_residual_mm) "
+            "VALUES (?, ?, ?, ?) RETURNING id"));
+        q.addBindValue(c.deviceId);
+        q.addBindValue(sql::opt(c.examinerId));
+        q.addBindValue(isoDateTime(c.calibratedAt));
+        q.addBindValue(sql::opt(c.rmsResidual_mm));
+        if (!insertReturningId(q, &r.id, error)) {
+          *error = explain(*error, QStringLiteral("the calibration"));
+          return false;
+        }
+        QSqlQuery s(db);
+        s.prepare(
+            QStringLiteral("INSERT INTO calibration_sensors (calibration_id, sensor, offset_mm, "
+                           "scale_mm_per_count, residual_mm) VALUES (?, ?, ?, ?, ?)"));
+        for (const auto& sensor : c.sensors) {
+          if (!sensor) continue;
+          s.addBindValue(r.id);
+          s.addBindValue(sensor->sensor);
+          s.addBindValue(sensor->offset_mm);
+          s.addBindValue(sensor->scale_mm_per_count);
+          s.addBindValue(sql::opt(sensor->residual_mm));
+          if (!sql::execPrepared(s, error)) return false;
+        }
+        return true;
+      },
+      &r.error);
+  return r;
+}
+
+std::optional<Calibration> ClinicalRecords::calibration(qint64 id) {
+  QSqlQuery q(m_db.connection());
+  q.prepare(QStringLiteral(
+      "SELECT id, device_id, examiner_id, calibrated_at, rms_residual_mm FROM calibrations WHERE "
+      "id = ?"));
+  q.addBindValue(id);
+  if (!q.exec() || !q.next()) return std::nullopt;
+  Calibration c;
+  c.id = q.value(0).toLongLong();
+  c.deviceId = q.value(1).toLongLong();
+  c.examinerId = sql::optInt(q.value(2));
+  c.calibratedAt = fromIso(q.value(3));
+  c.rmsResidual_mm = sql::optDouble(q.value(4));
+  QSqlQuery s(m_db.connection());
+  s.prepare(QStringLiteral(
+      "SELECT sensor, offset_mm, scale_mm_per_count, residual_mm FROM calibration_sensors WHERE "
+      "calibration_id = ? ORDER BY sensor"));
+  s.addBindValue(id);
+  if (s.exec()) {
+    while (s.next()) {
+      const int sensor = s.value(0).toInt();
+      if (sensor < 0 || sensor > 6) continue;
+      c.sensors[static_cast<std::size_t>(sensor)] = SensorCalibration{
+          sensor, s.value(1).toDouble(), s.value(2).toDouble(), sql::optDouble(s.value(3))};
+    }
+  }
+  return c;
+}
+
+std::vector<Calibration> ClinicalRecords::calibrationsOfDevice(qint64 deviceId) {
+  std::vector<qint64> ids;
+  QSqlQuery q(m_db.connection());
+  q.prepare(QStringLiteral(
+      "SELECT id FROM calibrations WHERE device_id = ? ORDER BY calibrated_at DESC, id DESC"));
+  q.addBindValue(deviceId);
+  if (q.exec())
+    while (q.next()) ids.push_back(q.value(0).toLongLong());
+  std::vector<Calibration> out;
+  for (qint64 id : ids)
+    if (auto c = calibration(id)) out.push_back(*c);
+  return out;
+}
+
+// ---- sessions -----------------------------------------------------------------------------
+
+WriteResult ClinicalRecords::addSession(const Session& s) {
+  WriteResult r;
+  r.error = validate(s);
+  if (!r.ok()) return r;
+  m_db.write(
+      [&](QSqlDatabase& db, QString* error) {
+        QSqlQuery q(db);
+        q.prepare(QStringLiteral(
+            "INSERT INTO sessions (patient_id, side, started_at, examiner_id, device_id, "
+            "calibration_id, notes) VALUES (?, ?, ?, ?, ?, ?, ?) RETURNING id"));
+        q.addBindValue(s.patientId);
+        q.addBindValue(toString(s.side));
+        q.addBindValue(isoDateTime(s.startedAt));
+        q.addBindValue(sql::opt(s.examinerId));
+        q.addBindValue(sql::opt(s.deviceId));
+        q.addBindValue(sql::opt(s.calibrationId));
+        q.addBindValue(sql::textOrNull(s.notes));
+        if (insertReturningId(q, &r.id, error)) return true;
+        *error = explain(*error, QStringLiteral("the session"));
+        return false;
+      },
+      &r.error);
+  return r;
+}
+
+WriteResult ClinicalRecords::updateSession(const Session& s) {
+  WriteResult r{s.id, validate(s)};
+  if (!r.ok()) return r;
+  m_db.write(
+      [&](QSqlDatabase& db, QString* error) {
+        QSqlQuery q(db);
+        q.prepare(QStringLiteral(
+            "UPDATE sessions SET patient_id = ?, side = ?, started_at = ?, examiner_id = ?, "
+            "device_id = ?, calibration_id = ?, notes = ? WHERE id = ?"));
+        q.addBindValue(s.patientId);
+        q.addBindValue(toString(s.side));
+        q.addBindValue(isoDateTime(s.startedAt));
+        q.addBindValue(sql::opt(s.examinerId));
+        q.addBindValue(sql::opt(s.deviceId));
+        q.addBindValue(sql::opt(s.calibrationId));
+        q.addBindValue(sql::textOrNull(s.notes));
+        q.addBindValue(s.id);
+        if (!sql::execPrepared(q, error)) return false;
+        if (q.numRowsAffected() != 1) {
+          *error = QStringLiteral("session %1 does not exist").arg(s.id);
+          return false;
+        }
+        return true;
+      },
+      &r.error);
+  return r;
+}
+
+WriteResult ClinicalRecords::removeSession(qint64 id) {
+  WriteResult r{id, {}};
+  m_db.write(
+      [&](QSqlDatabase& db, QString* error) {
+        QSqlQuery q(db);
+        q.prepare(QStringLiteral("DELETE FROM sessions WHERE id = ?"));
+        q.addBindValue(id);
+        if (!sql::execPrepared(q, error)) return false;
+        if (q.numRowsAffected() != 1) {
+          *error = QStringLiteral("session %1 does not exist").arg(id);
+          return false;
+        }
+        return true;
+      },
+      &r.error);
+  return r;
+}
+
+std::optional<Session> ClinicalRecords::session(qint64 id) {
+  QSqlQuery q(m_db.connection());
+  q.prepare(
+      QStringLiteral("SELECT %1 FROM sessions WHERE id = ?").arg(QLatin1String(kSessionColumns)));
+  q.addBindValue(id);
+  if (!q.exec() || !q.next()) return std::nullopt;
+  return sessionFrom(q);
+}
+
+std::vector<Session> ClinicalRecords::sessionsOfPatient(qint64 patientId) {
+  std::vector<Session> out;
+  QSqlQuery q(m_db.connection());
+  q.setForwardOnly(true);
+  q.prepare(QStringLiteral("SELECT %1 FROM sessions WHERE patient_id = ? ORDER BY started_at "
+                           "DESC, id DESC")
+                .arg(QLatin1String(kSessionColumns)));
+  q.addBindValue(patientId);
+  if (!q.exec()) {
+    m_lastReadError = sql::errorText(q);
+    return out;
+  }
+  while (q.next()) out.push_back(sessionFrom(q));
+  return out;
+}
+
+// ---- registrations ------------------------------------------------------------------------
+
+WriteResult ClinicalRecords::addRegistration(const Registration& reg) {
+  WriteResult r;
+  if (reg.sessionId <= 0) return {0, QStringLiteral("the registration has no session")};
+  if (!reg.mmp_mm.allFinite() || !reg.mlp_mm.allFinite())
+    return {0, QStringLiteral("the registration points must be finite")};
+  m_db.write(
+      [&](QSqlDatabase& db, QString* error) {
+        QSqlQuery q(db);
+        q.prepare(QStringLiteral(
+            "INSERT INTO registrations (session_id, frame, mmp_x_mm, mmp_y_mm, mmp_z_mm, "
+            "mlp_x_mm, mlp_y_mm, mlp_z_mm, registered_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?) "
+            "RETURNING id"));
+        q.addBindValue(reg.sessionId);
+        q.addBindValue(reg.frame);
+        bindVector(q, reg.mmp_mm);
+        bindVector(q, reg.mlp_mm);
+        q.addBindValue(isoDateTime(reg.registeredAt.isValid() ? reg.registeredAt
+                                                              : QDateTime::currentDateTimeUtc()));
+        if (insertReturningId(q, &r.id, error)) return true;
+        *error = explain(*error, QStringLiteral("the registration"));
+        return false;
+      },
+      &r.error);
+  return r;
+}
+
+std::vector<Registration> ClinicalRecords::registrationsOfSession(qint64 sessionId) {
+  std::vector<Registration> out;
+  QSqlQuery q(m_db.connection());
+  q.prepare(QStringLiteral(
+      "SELECT id, session_id, frame, mmp_x_mm, mmp_y_mm, mmp_z_mm, mlp_x_mm, mlp_y_mm, mlp_z_mm, "
+      "registered_at FROM registrations WHERE session_id = ? ORDER BY id"));
+  q.addBindValue(sessionId);
+  if (!q.exec()) return out;
+  while (q.next()) {
+    Registration r;
+    r.id = q.value(0).toLongLong();
+    r.sessionId = q.value(1).toLongLong();
+    r.frame = q.value(2).toString();
+    r.mmp_mm = vectorAt(q, 3);
+    r.mlp_mm = vectorAt(q, 6);
+    r.registeredAt = fromIso(q.value(9));
+    out.push_back(r);
+  }
+  return out;
+}
+
+// ---- trials -------------------------------------------------------------------------------
+
+WriteResult ClinicalRecords::beginTrial(qint64 sessionId, TrialKind kind, qint64 startedAt_ms) {
+  WriteResult r;
+  m_db.write(
+      [&](QSqlDatabase& db, QString* error) {
+        QSqlQuery q(db);
+        q.prepare(QStringLiteral(
+            "INSERT INTO trials (session_id, kind, started_at_ms, status) VALUES (?, ?, ?, "
+            "'recording') RETURNING id"));
+        q.addBindValue(sessionId);
+        q.addBindValue(toString(kind));
+        q.addBindValue(startedAt_ms);
+        if (!insertReturningId(q, &r.id, error)) {
+          *error = explain(*error, QStringLiteral("the trial"));
+          return false;
+        }
+        QSqlQuery lease(db);
+        lease.prepare(QStringLiteral(
+            "INSERT INTO capture_leases (trial_id, host, pid, heartbeat_ms) VALUES (?, ?, ?, ?)"));
+        lease.addBindValue(r.id);
+        lease.addBindValue(QSysInfo::machineHostName());
+        lease.addBindValue(processId());
+        lease.addBindValue(QDateTime::currentMSecsSinceEpoch());
+        return sql::execPrepared(lease, error);
+      },
+      &r.error);
+  return r;
+}
+
+WriteResult ClinicalRecords::updateTrial(const Trial& t) {
+  WriteResult r{t.id, validate(t)};
+  if (!r.ok()) return r;
+  m_db.write(
+      [&](QSqlDatabase& db, QString* error) {
+        QSqlQuery q(db);
+        q.prepare(QStringLiteral("UPDATE trials SET status = ?, notes = ? WHERE id = ?"));
+        q.addBindValue(toString(t.status));
+        q.addBindValue(sql::textOrNull(t.notes));
+        q.addBindValue(t.id);
+        if (!sql::execPrepared(q, error)) return false;
+        if (q.numRowsAffected() != 1) {
+          *error = QStringLiteral("trial %1 does not exist").arg(t.id);
+          return false;
+        }
+        return true;
+      },
+      &r.error);
+  return r;
+}
+
+std::optional<Trial> ClinicalRecords::trial(qint64 id) {
+  QSqlQuery q(m_db.connection());
+  q.prepare(QStringLiteral("SELECT %1 FROM trials WHERE id = ?").arg(QLatin1String(kTrialColumns)));
+  q.addBindValue(id);
+  if (!q.exec() || !q.next()) return std::nullopt;
+  return trialFrom(q);
+}
+
+std::vector<Trial> ClinicalRecords::trialsOfSession(qint64 sessionId) {
+  std::vector<Trial> out;
+  QSqlQuery q(m_db.connection());
+  q.prepare(QStringLiteral("SELECT %1 FROM trials WHERE session_id = ? ORDER BY started_at_ms, id")
+                .arg(QLatin1String(kTrialColumns)));
+  q.addBindValue(sessionId);
+  if (!q.exec()) {
+    m_lastReadError = sql::errorText(q);
+    return out;
+  }
+  while (q.next()) out.push_back(trialFrom(q));
+  return out;
+}
+
+std::vector<TrialSummary> ClinicalRecords::trialSummaries() {
+  std::vector<TrialSummary> out;
+  QSqlQuery q(m_db.connection());
+  q.setForwardOnly(true);
+  if (!q.exec(QStringLiteral(
+          "SELECT t.id, t.session_id, t.kind, t.started_at_ms, t.ended_at_ms, t.status, "
+          "t.sample_count, t.notes, (SELECT COUNT(*) FROM samples s WHERE s.trial_id = t.id), "
+          "(SELECT MAX(s.host_time_ms) FROM samples s WHERE s.trial_id = t.id) FROM trials t "
+          "ORDER BY t.id"))) {
+    m_lastReadError = sql::errorText(q);
+    return out;
+  }
+  while (q.next()) {
+    TrialSummary s;
+    s.trial = trialFrom(q);
+    s.storedSamples = q.value(8).toLongLong();
+    s.lastHostTime_ms = sql::optInt(q.value(9));
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<RawSample> ClinicalRecords::samples(qint64 trialId) {
+  std::vector<RawSample> out;
+  QSqlQuery q(m_db.connection());
+  q.setForwardOnly(true);
+  q.prepare(QStringLiteral(
+      "SELECT device_seq, device_time_us, host_time_ms, count_0, count_1, count_2, count_3, "
+      "count_4, count_5, count_6, imu1_ax_mps2, imu1_ay_mps2, imu1_az_mps2, imu1_gx_dps, "
+      "imu1_gy_dps, imu1_gz_dps, imu2_ax_mps2, imu2_ay_mps2, imu2_az_mps2, imu2_gx_dps, "
+      "imu2_gy_dps, imu2_gz_dps, raw_frame FROM samples WHERE trial_id = ? ORDER BY device_seq, "
+      "id"));
+  q.addBindValue(trialId);
+  if (!q.exec()) {
+    m_lastReadError = sql::errorText(q);
+    return out;
+  }
+  while (q.next()) {
+    RawSample s;
+    s.deviceSequence = q.value(0).toLongLong();
+    s.deviceTime_us = q.value(1).toLongLong();
+    s.hostTime_ms = q.value(2).toLongLong();
+    for (int i = 0; i < 7; ++i) s.counts[static_cast<std::size_t>(i)] = q.value(3 + i).toInt();
+    s.imu1Accel_mps2 = vectorAt(q, 10);
+    s.imu1Gyro_dps = vectorAt(q, 13);
+    s.imu2Accel_mps2 = vectorAt(q, 16);
+    s.imu2Gyro_dps = vectorAt(q, 19);
+    s.rawFrame = q.value(22).toByteArray();
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<PoseRecord> ClinicalRecords::poses(qint64 trialId) {
+  std::vector<PoseRecord> out;
+  QSqlQuery q(m_db.connection());
+  q.setForwardOnly(true);
+  q.prepare(QStringLiteral(
+      "SELECT device_seq, host_time_ms, a_x_mm, a_y_mm, a_z_mm, b_x_mm, b_y_mm, b_z_mm, c_x_mm, "
+      "c_y_mm, c_z_mm, frame, status, rms_mm FROM poses WHERE trial_id = ? ORDER BY id"));
+  q.addBindValue(trialId);
+  if (!q.exec()) {
+    m_lastReadError = sql::errorText(q);
+    return out;
+  }
+  while (q.next()) {
+    PoseRecord p;
+    p.deviceSequence = sql::optInt(q.value(0));
+    p.hostTime_ms = q.value(1).toLongLong();
+    p.A_mm = vectorAt(q, 2);
+    p.B_mm = vectorAt(q, 5);
+    p.C_mm = vectorAt(q, 8);
+    p.frame = q.value(11).toString();
+    p.status = poseStatusFromString(q.value(12).toString()).value_or(PoseStatus::NoSolution);
+    p.rms_mm = sql::optDouble(q.value(13));
+    out.push_back(p);
+  }
+  return out;
+}
+
+// ---- results ------------------------------------------------------------------------------
+
+WriteResult ClinicalRecords::addResult(const Result& res) {
+  WriteResult r;
+  if (res.sessionId <= 0) return {0, QStringLiteral("the result has no session")};
+  if (res.method.isEmpty()) return {0, QStringLiteral("the result names no method")};
+  m_db.write(
+      [&](QSqlDatabase& db, QString* error) {
+        QSqlQuery q(db);
+        q.prepare(QStringLiteral(
+            "INSERT INTO results (session_id, computed_at, method, software_version, parameters, "
+            "frame, tc_point_x_mm, tc_point_y_mm, tc_point_z_mm, tc_dir_x, tc_dir_y, tc_dir_z, "
+            "tc_direction_ci95_deg, tc_point_ci95_mm, st_point_x_mm, st_point_y_mm, "
+            "st_point_z_mm, st_dir_x, st_dir_y, st_dir_z, st_direction_ci95_deg, "
+            "st_point_ci95_mm, dorsiflexion_deg, plantarflexion_deg, inversion_deg, "
+            "eversion_deg, rms_mm) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+            "?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id"));
+        q.addBindValue(res.sessionId);
+        q.addBindValue(isoDateTime(res.computedAt.isValid() ? res.computedAt
+                                                            : QDateTime::currentDateTimeUtc()));
+        q.addBindValue(res.method);
+        q.addBindValue(res.softwareVersion);
+        q.addBindValue(sql::textOrNull(res.parameters));
+        q.addBindValue(res.frame);
+        for (const AxisResult* a : {&res.tc, &res.st}) {
+          bindVector(q, a->point_mm);
+          bindVector(q, a->direction);
+          q.addBindValue(sql::opt(a->directionCi95_deg));
+          q.addBindValue(sql::opt(a->pointCi95_mm));
+        }
+        q.addBindValue(sql::opt(res.dorsiflexion_deg));
+        q.addBindValue(sql::opt(res.plantarflexion_deg));
+        q.addBindValue(sql::opt(res.inversion_deg));
+        q.addBindValue(sql::opt(res.eversion_deg));
+        q.addBindValue(sql::opt(res.rms_mm));
+        if (insertReturningId(q, &r.id, error)) return true;
+        *error = explain(*error, QStringLiteral("the result"));
+        return false;
+      },
+      &r.error);
+  return r;
+}
+
+std::vector<Result> ClinicalRecords::resultsOfSession(qint64 sessionId) {
+  std::vector<Result> out;
+  QSqlQuery q(m_db.connection());
+  q.prepare(QStringLiteral(
+      "SELECT id, session_id, computed_at, method, software_version, parameters, frame, "
+      "tc_point_x_mm, tc_point_y_mm, tc_point_z_mm, tc_dir_x, tc_dir_y, tc_dir_z, "
+      "tc_direction_ci95_deg, tc_point_ci95_mm, st_point_x_mm, st_point_y_mm, st_point_z_mm, "
+      "st_dir_x, st_dir_y, st_dir_z, st_direction_ci95_deg, st_point_ci95_mm, dorsiflexion_deg, "
+      "plantarflexion_deg, inversion_deg, eversion_deg, rms_mm FROM results WHERE session_id = "
+      "? ORDER BY computed_at, id"));
+  q.addBindValue(sessionId);
+  if (!q.exec()) {
+    m_lastReadError = sql::errorText(q);
+    return out;
+  }
+  while (q.next()) {
+    Result r;
+    r.id = q.value(0).toLongLong();
+    r.sessionId = q.value(1).toLongLong();
+    r.computedAt = fromIso(q.value(2));
+    r.method = q.value(3).toString();
+    r.softwareVersion = q.value(4).toString();
+    r.parameters = q.value(5).toString();
+    r.frame = q.value(6).toString();
+    int c = 7;
+    for (AxisResult* a : {&r.tc, &r.st}) {
+      a->point_mm = vectorAt(q, c);
+      a->direction = vectorAt(q, c + 3);
+      a->directionCi95_deg = sql::optDouble(q.value(c + 6));
+      a->pointCi95_mm = sql::optDouble(q.value(c + 7));
+      c += 8;
+    }
+    r.dorsiflexion_deg = sql::optDouble(q.value(23));
+    r.plantarflexion_deg = sql::optDouble(q.value(24));
+    r.inversion_deg = sql::optDouble(q.value(25));
+    r.eversion_deg = sql::optDouble(q.value(26));
+    r.rms_mm = sql::optDouble(q.value(27));
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace turmell::storage

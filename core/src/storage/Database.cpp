@@ -1,0 +1,445 @@
+#include "turmell/storage/Database.h"
+
+#include <QCryptographicHash>
+#include <QDateTime>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QSqlDriver>
+#include <QSqlQuery>
+#include <QSysInfo>
+#include <atomic>
+
+#include "Schema.h"
+#include "SqlUtil.h"
+#include "turmell/Version.h"
+#include "turmell/storage/AuditLog.h"
+#include "turmell/storage/Backup.h"
+
+#ifdef Q_OS_UNIX
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
+#endif
+
+Q_LOGGING_CATEGORY(lcStorage, "turmell.storage")
+
+namespace turmell::storage {
+namespace {
+
+std::atomic<int> g_connectionCounter{0};
+
+bool looksDamaged(const QString& message) {
+  const QString m = message.toLower();
+  return m.contains(QLatin1String("malformed")) || m.contains(QLatin1String("not a database")) ||
+         m.contains(QLatin1String("corrupt")) || m.contains(QLatin1String("disk i/o"));
+}
+
+bool processAlive(qint64 pid) {
+#ifdef Q_OS_UNIX
+  if (pid <= 0) return false;
+  if (::kill(static_cast<pid_t>(pid), 0) == 0) return true;
+  return errno == EPERM;
+#else
+  Q_UNUSED(pid);
+  return true;  // rely on the heartbeat elsewhere
+#endif
+}
+
+qint64 currentPid() {
+#ifdef Q_OS_UNIX
+  return static_cast<qint64>(::getpid());
+#else
+  return 0;
+#endif
+}
+
+QString defaultActor() {
+  QString user = qEnvironmentVariable("USER");
+  if (user.isEmpty()) user = qEnvironmentVariable("USERNAME");
+  if (user.isEmpty()) user = QStringLiteral("unknown user");
+  return user;
+}
+
+struct Refusal {
+  OpenStatus status;
+  QString message;
+};
+
+// Reads the first 100 bytes of an existing SQLite file and recognises its header.
+std::optional<Refusal> checkSqliteHeader(const QString& path) {
+  QFileInfo info(path);
+  if (!info.exists() || info.size() == 0) return std::nullopt;
+  if (info.isDir())
+    return Refusal{OpenStatus::CannotOpen, QStringLiteral("%1 is a directory").arg(path)};
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly))
+    return Refusal{OpenStatus::CannotOpen,
+                   QStringLiteral("cannot read %1: %2").arg(path, f.errorString())};
+  const QByteArray header = f.read(100);
+  static const QByteArray magic("SQLite format 3\0", 16);
+  if (header.size() < 100 || !header.startsWith(magic))
+    return Refusal{OpenStatus::NotADatabase,
+                   QStringLiteral("%1 is not a Turmell database (not an SQLite file)").arg(path)};
+  return std::nullopt;
+}
+
+}  // namespace
+
+QString toString(OpenStatus status) {
+  switch (status) {
+    case OpenStatus::Ok:
+      return QStringLiteral("ok");
+    case OpenStatus::CannotOpen:
+      return QStringLiteral("cannot open");
+    case OpenStatus::NotADatabase:
+      return QStringLiteral("not a database");
+    case OpenStatus::ForeignDatabase:
+      return QStringLiteral("foreign database");
+    case OpenStatus::NewerSchema:
+      return QStringLiteral("newer schema");
+    case OpenStatus::Damaged:
+      return QStringLiteral("damaged");
+    case OpenStatus::MigrationFailed:
+      return QStringLiteral("migration failed");
+  }
+  return {};
+}
+
+std::unique_ptr<Database> Database::open(const DatabaseConfig& config, const OpenOptions& options,
+                                         OpenReport* reportOut) {
+  OpenReport localReport;
+  OpenReport& report = reportOut ? *reportOut : localReport;
+  report = OpenReport{};
+  auto refuse = [&](OpenStatus status, const QString& message) -> std::unique_ptr<Database> {
+    report.status = status;
+    report.message = message.simplified();
+    qCWarning(lcStorage).noquote() << "database refused:" << message;
+    return nullptr;
+  };
+
+  std::unique_ptr<Database> self(new Database);
+  self->m_config = config;
+  self->m_connectionName =
+      QStringLiteral("turmell-storage-%1").arg(g_connectionCounter.fetch_add(1));
+  const bool sqlite = config.backend == Backend::Sqlite;
+  const QString where = config.describe();
+
+  if (sqlite) {
+    if (config.sqlitePath.isEmpty())
+      return refuse(OpenStatus::CannotOpen, QStringLiteral("no database file given"));
+    if (auto r = checkSqliteHeader(config.sqlitePath)) return refuse(r->status, r->message);
+    const QFileInfo info(config.sqlitePath);
+    if (!info.exists() && !QDir().mkpath(info.absolutePath()))
+      return refuse(OpenStatus::CannotOpen,
+                    QStringLiteral("cannot create the folder of %1").arg(config.sqlitePath));
+    self->m_db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), self->m_connectionName);
+    self->m_db.setDatabaseName(config.sqlitePath);
+    self->m_db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=10000"));
+  } else {
+    if (!QSqlDatabase::isDriverAvailable(QStringLiteral("QPSQL")))
+      return refuse(OpenStatus::CannotOpen,
+                    QStringLiteral("the PostgreSQL driver (QPSQL) is not installed"));
+    self->m_db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), self->m_connectionName);
+    self->m_db.setHostName(config.pgHost);
+    self->m_db.setPort(config.pgPort);
+    self->m_db.setDatabaseName(config.pgDatabase);
+    self->m_db.setUserName(config.pgUser);
+    self->m_db.setPassword(config.pgPassword);
+    self->m_db.setConnectOptions(QStringLiteral("connect_timeout=10"));
+  }
+  if (!self->m_db.open())
+    return refuse(
+        OpenStatus::CannotOpen,
+        QStringLiteral("cannot open %1: %2").arg(where, sql::errorText(self->m_db.lastError())));
+
+  QString error;
+  QSqlDatabase& db = self->m_db;
+  if (sqlite) {
+    // Recognise the file before changing anything in it.
+    const auto appId = sql::scalar(db, QStringLiteral("PRAGMA application_id"), &error);
+    if (!appId) {
+      return refuse(looksDamaged(error) ? OpenStatus::Damaged : OpenStatus::CannotOpen,
+                    QStringLiteral("%1 cannot be read: %2").arg(where, error));
+    }
+    const QStringList tables = schema::existingTables(db, Backend::Sqlite);
+    const int version = schema::storedVersion(db, Backend::Sqlite, &error);
+    if (appId->toInt() != kApplicationId && !(tables.isEmpty() && version == 0))
+      return refuse(OpenStatus::ForeignDatabase,
+                    QStringLiteral("%1 is not a Turmell database (another application's SQLite "
+                                   "file)")
+                        .arg(where));
+    if (options.checkIntegrity && !tables.isEmpty()) {
+      QSqlQuery q(db);
+      if (!q.exec(QStringLiteral("PRAGMA quick_check(5)")))
+        return refuse(OpenStatus::Damaged,
+                      QStringLiteral("%1 is damaged: %2").arg(where, sql::errorText(q)));
+      QStringList problems;
+      while (q.next()) problems << q.value(0).toString();
+      if (problems != QStringList{QStringLiteral("ok")})
+        return refuse(
+            OpenStatus::Damaged,
+            QStringLiteral("%1 is damaged: %2").arg(where, problems.join(QStringLiteral("; "))));
+    }
+    for (const char* pragma : {"PRAGMA foreign_keys = ON", "PRAGMA synchronous = FULL"}) {
+      if (!sql::exec(db, QLatin1String(pragma), &error))
+        return refuse(OpenStatus::CannotOpen, QStringLiteral("%1: %2").arg(where, error));
+    }
+    const auto mode = sql::scalar(db, QStringLiteral("PRAGMA journal_mode = WAL"), &error);
+    if (!mode)
+      return refuse(looksDamaged(error) ? OpenStatus::Damaged : OpenStatus::CannotOpen,
+                    QStringLiteral("%1: %2").arg(where, error));
+    if (mode->toString().toLower() != QLatin1String("wal"))
+      qCWarning(lcStorage) << "journal mode is" << mode->toString() << "not WAL for" << where;
+  } else {
+    if (!config.pgSchema.isEmpty()) {
+      if (!sql::exec(db, QStringLiteral("CREATE SCHEMA IF NOT EXISTS %1").arg(config.pgSchema),
+                     &error) ||
+          !sql::exec(db, QStringLiteral("SET search_path TO %1").arg(config.pgSchema), &error))
+        return refuse(OpenStatus::CannotOpen, QStringLiteral("%1: %2").arg(where, error));
+    }
+    sql::exec(db, QStringLiteral("SET client_min_messages TO warning"), nullptr);
+    const QStringList tables = schema::existingTables(db, Backend::Postgres);
+    const int version = schema::storedVersion(db, Backend::Postgres, &error);
+    if (version < 0)
+      return refuse(OpenStatus::CannotOpen, QStringLiteral("%1: %2").arg(where, error));
+    if (version == 0 && !tables.isEmpty())
+      return refuse(OpenStatus::ForeignDatabase,
+                    QStringLiteral("%1 holds tables that are not Turmell's").arg(where));
+  }
+
+  const int found = schema::storedVersion(db, config.backend, &error);
+  if (found < 0)
+    return refuse(OpenStatus::Damaged,
+                  QStringLiteral("%1: cannot read the schema version: %2").arg(where, error));
+  report.foundVersion = found;
+  if (found > kSchemaVersion)
+    return refuse(OpenStatus::NewerSchema,
+                  QStringLiteral("%1 was written by a newer Turmell (schema %2; this version "
+                                 "reads up to %3)")
+                      .arg(where)
+                      .arg(found)
+                      .arg(kSchemaVersion));
+  if (found > 0) {
+    const QStringList tables = schema::existingTables(db, config.backend);
+    for (const QString& t : schema::requiredTables(found)) {
+      if (!tables.contains(t))
+        return refuse(OpenStatus::Damaged,
+                      QStringLiteral("%1 is damaged: table %2 is missing").arg(where, t));
+    }
+  }
+  if (found < kSchemaVersion) {
+    if (found > 0 && !options.migrate)
+      return refuse(OpenStatus::MigrationFailed,
+                    QStringLiteral("%1 has the older schema %2 and must be migrated to %3")
+                        .arg(where)
+                        .arg(found)
+                        .arg(kSchemaVersion));
+    if (found > 0 && sqlite && options.backupBeforeMigration) {
+      report.migrationBackup = config.sqlitePath + QStringLiteral(".v%1.bak").arg(found);
+      const BackupReport b = backupDatabase(*self, report.migrationBackup);
+      if (!b.ok)
+        return refuse(OpenStatus::MigrationFailed,
+                      QStringLiteral("%1: no backup before migration: %2").arg(where, b.message));
+    }
+    if (!schema::migrate(db, config.backend, found, kSchemaVersion, &error))
+      return refuse(OpenStatus::MigrationFailed, QStringLiteral("%1: %2").arg(where, error));
+  }
+  self->m_version = kSchemaVersion;
+  report.version = kSchemaVersion;
+
+  if (options.recoverInterrupted) {
+    report.recoveredTrials = self->recoverInterruptedTrials(10000, &error);
+    if (!error.isEmpty()) qCWarning(lcStorage) << "interrupted-trial recovery:" << error;
+  }
+  report.status = OpenStatus::Ok;
+  report.message.clear();
+  return self;
+}
+
+Database::~Database() {
+  if (m_inTransaction) rollback();
+  m_db.close();
+  m_db = QSqlDatabase();
+  QSqlDatabase::removeDatabase(m_connectionName);
+}
+
+QString Database::actor() const {
+  const QString who = m_config.actor.isEmpty() ? defaultActor() : m_config.actor;
+  return QStringLiteral("%1 (Turmell %2)").arg(who, QLatin1String(kVersion));
+}
+
+bool Database::begin(bool audited, QString* error) {
+  Q_ASSERT(!m_inTransaction);
+  const bool sqlite = m_config.backend == Backend::Sqlite;
+  if (!sql::exec(m_db, sqlite ? QStringLiteral("BEGIN IMMEDIATE") : QStringLiteral("BEGIN"), error))
+    return false;
+  m_inTransaction = true;
+  m_audited = audited;
+  if (audited) {
+    QSqlQuery q(m_db);
+    q.prepare(sqlite ? QStringLiteral("UPDATE audit_actor SET who = ? WHERE id = 1")
+                     : QStringLiteral("SELECT set_config('turmell.actor', ?, true)"));
+    q.addBindValue(actor());
+    if (!sql::execPrepared(q, error)) {
+      rollback();
+      return false;
+    }
+  }
+  return true;
+}
+
+bool Database::commit(QString* error) {
+  Q_ASSERT(m_inTransaction);
+  if (m_audited) {
+    if (!sealAuditChain(error)) {
+      rollback();
+      return false;
+    }
+    if (m_config.backend == Backend::Sqlite &&
+        !sql::exec(m_db, QStringLiteral("UPDATE audit_actor SET who = NULL WHERE id = 1"), error)) {
+      rollback();
+      return false;
+    }
+  }
+  if (!sql::exec(m_db, QStringLiteral("COMMIT"), error)) {
+    rollback();
+    return false;
+  }
+  m_inTransaction = false;
+  return true;
+}
+
+void Database::rollback() {
+  if (!m_inTransaction) return;
+  sql::exec(m_db, QStringLiteral("ROLLBACK"), nullptr);
+  m_inTransaction = false;
+}
+
+bool Database::write(const std::function<bool(QSqlDatabase&, QString*)>& work, QString* error) {
+  QString message;
+  if (!begin(true, &message)) {
+    if (error) *error = message;
+    return false;
+  }
+  if (!work(m_db, &message)) {
+    rollback();
+    if (error) *error = message.isEmpty() ? QStringLiteral("write failed") : message;
+    return false;
+  }
+  if (!commit(&message)) {
+    if (error) *error = message;
+    return false;
+  }
+  return true;
+}
+
+bool Database::sealAuditChain(QString* error) {
+  if (m_config.backend == Backend::Postgres &&
+      !sql::exec(m_db,
+                 QStringLiteral("SELECT pg_advisory_xact_lock(hashtext('turmell.audit.' || "
+                                "current_schema()))"),
+                 error))
+    return false;
+  QSqlQuery head(m_db);
+  if (!head.exec(QStringLiteral(
+          "SELECT chain_seq, hash FROM audit_log WHERE chain_seq IS NOT NULL ORDER BY chain_seq "
+          "DESC LIMIT 1"))) {
+    if (error) *error = sql::errorText(head);
+    return false;
+  }
+  qint64 seq = 0;
+  QString prev;
+  if (head.next()) {
+    seq = head.value(0).toLongLong();
+    prev = head.value(1).toString();
+  }
+  QSqlQuery pending(m_db);
+  if (!pending.exec(QStringLiteral(
+          "SELECT id, at, who, table_name, row_id, operation, old_values, new_values FROM "
+          "audit_log WHERE chain_seq IS NULL ORDER BY id"))) {
+    if (error) *error = sql::errorText(pending);
+    return false;
+  }
+  std::vector<AuditEntry> entries;
+  while (pending.next()) {
+    AuditEntry e;
+    e.id = pending.value(0).toLongLong();
+    e.at = pending.value(1).toString();
+    e.who = pending.value(2).toString();
+    e.table = pending.value(3).toString();
+    e.rowId = pending.value(4).toLongLong();
+    e.operation = pending.value(5).toString();
+    e.oldValues = pending.value(6).toString();
+    e.newValues = pending.value(7).toString();
+    entries.push_back(std::move(e));
+  }
+  if (entries.empty()) return true;
+  QSqlQuery seal(m_db);
+  seal.prepare(
+      QStringLiteral("UPDATE audit_log SET chain_seq = ?, prev_hash = ?, hash = ? WHERE id = ?"));
+  for (AuditEntry& e : entries) {
+    e.chainSeq = ++seq;
+    const QString hash = chainHash(e, prev);
+    seal.addBindValue(seq);
+    seal.addBindValue(prev.isEmpty() ? QVariant() : QVariant(prev));
+    seal.addBindValue(hash);
+    seal.addBindValue(e.id);
+    if (!sql::execPrepared(seal, error)) return false;
+    prev = hash;
+  }
+  return true;
+}
+
+std::vector<qint64> Database::recoverInterruptedTrials(qint64 staleMs, QString* error) {
+  std::vector<qint64> dead;
+  QSqlQuery q(m_db);
+  if (!q.exec(QStringLiteral(
+          "SELECT t.id, l.host, l.pid, l.heartbeat_ms FROM trials t LEFT JOIN capture_leases l "
+          "ON l.trial_id = t.id WHERE t.status = 'recording' ORDER BY t.id"))) {
+    if (error) *error = sql::errorText(q);
+    return dead;
+  }
+  const QString host = QSysInfo::machineHostName();
+  const qint64 now = QDateTime::currentMSecsSinceEpoch();
+  while (q.next()) {
+    const qint64 id = q.value(0).toLongLong();
+    const bool hasLease = !q.value(1).isNull();
+    const QString leaseHost = q.value(1).toString();
+    const qint64 pid = q.value(2).toLongLong();
+    const qint64 heartbeat = q.value(3).toLongLong();
+    bool gone = !hasLease || now - heartbeat > staleMs;
+    if (hasLease && leaseHost == host) gone = gone || (pid != currentPid() && !processAlive(pid));
+    if (gone) dead.push_back(id);
+  }
+  q.finish();
+  std::vector<qint64> recovered;
+  for (qint64 id : dead) {
+    const bool ok = write(
+        [id](QSqlDatabase& db, QString* err) {
+          QSqlQuery u(db);
+          u.prepare(QStringLiteral(
+              "UPDATE trials SET status = 'interrupted', ended_at_ms = COALESCE((SELECT "
+              "MAX(host_time_ms) FROM samples WHERE trial_id = ?), started_at_ms), sample_count = "
+              "(SELECT COUNT(*) FROM samples WHERE trial_id = ?) WHERE id = ? AND status = "
+              "'recording'"));
+          u.addBindValue(id);
+          u.addBindValue(id);
+          u.addBindValue(id);
+          if (!sql::execPrepared(u, err)) return false;
+          QSqlQuery d(db);
+          d.prepare(QStringLiteral("DELETE FROM capture_leases WHERE trial_id = ?"));
+          d.addBindValue(id);
+          return sql::execPrepared(d, err);
+        },
+        error);
+    if (ok) {
+      recovered.push_back(id);
+      qCInfo(lcStorage) << "trial" << id << "was interrupted; marked so and kept";
+    }
+  }
+  return recovered;
+}
+
+}  // namespace turmell::storage

@@ -1,0 +1,101 @@
+#include "turmell/storage/DatabaseConfig.h"
+
+#include <QDir>
+#include <QRegularExpression>
+#include <QStandardPaths>
+
+namespace turmell::storage {
+
+QString DatabaseConfig::describe() const {
+  if (backend == Backend::Sqlite) return sqlitePath;
+  QString d =
+      QStringLiteral("postgresql://%1@%2:%3/%4").arg(pgUser, pgHost).arg(pgPort).arg(pgDatabase);
+  if (!pgSchema.isEmpty()) d += QStringLiteral(" (schema %1)").arg(pgSchema);
+  return d;
+}
+
+DatabaseConfig DatabaseConfig::sqlite(const QString& path) {
+  DatabaseConfig c;
+  c.backend = Backend::Sqlite;
+  c.sqlitePath = path;
+  return c;
+}
+
+std::optional<DatabaseConfig> DatabaseConfig::postgres(const QString& settings, QString* error) {
+  DatabaseConfig c;
+  c.backend = Backend::Postgres;
+  // key=value pairs separated by blanks; values may be single-quoted.
+  static const QRegularExpression pair(
+      QStringLiteral(R"(\s*([A-Za-z_]+)\s*=\s*('(?:[^'\\]|\\.)*'|\S*))"));
+  qsizetype pos = 0;
+  const QString text = settings.trimmed();
+  while (pos < text.size()) {
+    const auto m = pair.match(text, pos, QRegularExpression::NormalMatch,
+                              QRegularExpression::AnchorAtOffsetMatchOption);
+    if (!m.hasMatch() || m.capturedLength() == 0) {
+      if (error)
+        *error = QStringLiteral("malformed PostgreSQL setting at \"%1\"").arg(text.mid(pos));
+      return std::nullopt;
+    }
+    const QString key = m.captured(1).toLower();
+    QString value = m.captured(2);
+    if (value.startsWith(QLatin1Char('\''))) {
+      value = value.mid(1, value.size() - 2);
+      value.replace(QStringLiteral("\\'"), QStringLiteral("'"));
+      value.replace(QStringLiteral("\\\\"), QStringLiteral("\\"));
+    }
+    if (key == QLatin1String("host")) {
+      c.pgHost = value;
+    } else if (key == QLatin1String("port")) {
+      bool ok = false;
+      c.pgPort = value.toInt(&ok);
+      if (!ok || c.pgPort <= 0 || c.pgPort > 65535) {
+        if (error) *error = QStringLiteral("PostgreSQL port \"%1\" is not a port").arg(value);
+        return std::nullopt;
+      }
+    } else if (key == QLatin1String("dbname")) {
+      c.pgDatabase = value;
+    } else if (key == QLatin1String("user")) {
+      c.pgUser = value;
+    } else if (key == QLatin1String("password")) {
+      c.pgPassword = value;
+    } else if (key == QLatin1String("schema")) {
+      c.pgSchema = value;
+    } else {
+      if (error) *error = QStringLiteral("unknown PostgreSQL setting \"%1\"").arg(key);
+      return std::nullopt;
+    }
+    pos = m.capturedEnd();
+  }
+  if (c.pgDatabase.isEmpty()) {
+    if (error) *error = QStringLiteral("PostgreSQL settings lack dbname=");
+    return std::nullopt;
+  }
+  static const QRegularExpression identifier(QStringLiteral("^[a-z_][a-z0-9_]*$"));
+  if (!c.pgSchema.isEmpty() && !identifier.match(c.pgSchema).hasMatch()) {
+    if (error)
+      *error = QStringLiteral("PostgreSQL schema \"%1\" must be a lower-case identifier")
+                   .arg(c.pgSchema);
+    return std::nullopt;
+  }
+  return c;
+}
+
+std::optional<DatabaseConfig> DatabaseConfig::fromString(const QString& text, QString* error) {
+  for (const char* prefix : {"postgresql:", "postgres:", "pg:"}) {
+    if (text.startsWith(QLatin1String(prefix)))
+      return postgres(text.mid(qsizetype(qstrlen(prefix))), error);
+  }
+  if (text.trimmed().isEmpty()) {
+    if (error) *error = QStringLiteral("empty database path");
+    return std::nullopt;
+  }
+  return sqlite(text);
+}
+
+QString DatabaseConfig::defaultSqlitePath() {
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+  return QDir(dir).filePath(QStringLiteral("turmell.sqlite"));
+}
+
+}  // namespace turmell::storage

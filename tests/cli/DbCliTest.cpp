@@ -1,0 +1,215 @@
+#include <gtest/gtest.h>
+
+#include <QDateTime>
+#include <QFile>
+#include <QJsonArray>
+#include <QSqlQuery>
+#include <QTemporaryDir>
+
+#include "CliRunner.h"
+#include "turmell/storage/CaptureWriter.h"
+#include "turmell/storage/ClinicalRecords.h"
+
+namespace turmell::test {
+namespace {
+
+using namespace turmell::storage;
+
+// A database with one patient, one session and two trials (complete, rejected) holding samples
+// and poses.
+struct Fixture {
+  QTemporaryDir dir;
+  QString path;
+  qint64 sessionId = 0;
+  qint64 completeTrial = 0;
+  qint64 lastHostTime = 0;
+
+  Fixture() {
+    path = dir.filePath("clinic.sqlite");
+    DatabaseConfig config = DatabaseConfig::sqlite(path);
+    auto db = Database::open(config);
+    ClinicalRecords records(*db);
+    Patient p;
+    p.identifier = "H-7";
+    p.name = "Eva Mas";
+    Session s;
+    s.patientId = records.addPatient(p).id;
+    s.startedAt = QDateTime::currentDateTimeUtc();
+    sessionId = records.addSession(s).id;
+    const qint64 t0 = 1767225600000;
+    for (TrialStatus status : {TrialStatus::Complete, TrialStatus::Rejected}) {
+      const qint64 trial =
+          records
+              .beginTrial(
+                  sessionId,
+                  status == TrialStatus::Complete ? TrialKind::Flexion : TrialKind::Inversion, t0)
+              .id;
+      CaptureWriter writer(config, trial);
+      for (int i = 0; i < 30; ++i) {
+        RawSample r;
+        r.deviceSequence = i;
+        r.hostTime_ms = lastHostTime = t0 + 5 * i;
+        r.counts[0] = 100 + i;
+        r.rawFrame = QByteArray("\x01\x02", 2);
+        writer.push(r);
+        PoseRecord pose;
+        pose.deviceSequence = i;
+        pose.hostTime_ms = r.hostTime_ms;
+        pose.A_mm = Eigen::Vector3d(0.125 * i, 1, -280);
+        pose.B_mm = Eigen::Vector3d(-30, 5, -282);
+        pose.C_mm = Eigen::Vector3d(4, 45, -281);
+        pose.status = i == 3 ? PoseStatus::NoSolution : PoseStatus::Ok;
+        writer.push(pose);
+      }
+      writer.finish(status);
+      if (status == TrialStatus::Complete) completeTrial = trial;
+    }
+  }
+};
+
+TEST(DbCli, CheckReportsIntegrityChainAndTrials) {
+  Fixture f;
+  const CliResult r = runCli({"db", "check", "--database", f.path, "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.errLine().toStdString();
+  const QJsonObject o = r.json();
+  EXPECT_EQ(o.value("integrity").toString(), "ok");
+  EXPECT_EQ(o.value("schema_version").toInt(), kSchemaVersion);
+  EXPECT_EQ(o.value("audit_chain").toString(), "ok");
+  const QJsonArray trials = o.value("trials").toArray();
+  ASSERT_EQ(trials.size(), 2);
+  const QJsonObject t = trials.at(0).toObject();
+  EXPECT_EQ(t.value("id").toInteger(), f.completeTrial);
+  EXPECT_EQ(t.value("session").toInteger(), f.sessionId);
+  EXPECT_EQ(t.value("kind").toString(), "flexion");
+  EXPECT_EQ(t.value("status").toString(), "complete");
+  EXPECT_EQ(t.value("samples").toInteger(), 30);
+  EXPECT_EQ(t.value("last_host_time_ms").toInteger(), f.lastHostTime);
+  EXPECT_EQ(trials.at(1).toObject().value("status").toString(), "rejected");
+}
+
+TEST(DbCli, CheckChangesNothing) {
+  Fixture f;
+  QFile before(f.path);
+  ASSERT_TRUE(before.open(QIODevice::ReadOnly));
+  const QByteArray bytes = before.readAll();
+  before.close();
+  ASSERT_EQ(runCli({"db", "check", "--database", f.path}).exitCode, 0);
+  QFile after(f.path);
+  ASSERT_TRUE(after.open(QIODevice::ReadOnly));
+  EXPECT_EQ(after.readAll(), bytes);
+}
+
+TEST(DbCli, DamagedOrMissingFilesGiveAnErrorLine) {
+  QTemporaryDir dir;
+  QFile junk(dir.filePath("junk.sqlite"));
+  ASSERT_TRUE(junk.open(QIODevice::WriteOnly));
+  junk.write(QByteArray(8192, 'z'));
+  junk.close();
+  const CliResult r = runCli({"db", "check", "--database", junk.fileName(), "--json"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_FALSE(r.crashed);
+  EXPECT_TRUE(r.errLine().contains("not a Turmell database")) << r.errLine().toStdString();
+  EXPECT_EQ(r.errLine().count('\n'), 0);
+
+  const CliResult missing = runCli({"db", "check", "--database", dir.filePath("none.sqlite")});
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_TRUE(missing.errLine().contains("none.sqlite"));
+  EXPECT_FALSE(QFile::exists(dir.filePath("none.sqlite")));
+  EXPECT_EQ(runCli({"db", "frobnicate"}).exitCode, 2);
+}
+
+TEST(DbCli, BrokenAuditChainIsReported) {
+  Fixture f;
+  {
+    auto db = Database::open(DatabaseConfig::sqlite(f.path));
+    QSqlQuery q(db->connection());
+    ASSERT_TRUE(q.exec("DROP TRIGGER audit_log_seal_only"));
+    ASSERT_TRUE(q.exec("UPDATE audit_log SET who = 'nobody' WHERE chain_seq = 2"));
+  }
+  const CliResult r = runCli({"db", "check", "--database", f.path, "--json"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.json().value("integrity").toString(), "ok");
+  EXPECT_TRUE(r.json().value("audit_chain").toString().contains("entry 2")) << r.out.toStdString();
+}
+
+TEST(DbCli, BackupAndRestoreRoundTrip) {
+  Fixture f;
+  const QString backup = f.dir.filePath("backup.sqlite");
+  ASSERT_EQ(runCli({"db", "backup", "--database", f.path, "--to", backup}).exitCode, 0);
+  {
+    auto db = Database::open(DatabaseConfig::sqlite(f.path));
+    Patient p;
+    p.identifier = "H-8";
+    p.name = "Later";
+    ASSERT_TRUE(ClinicalRecords(*db).addPatient(p));
+  }
+  const CliResult r = runCli({"db", "restore", "--database", f.path, "--from", backup});
+  ASSERT_EQ(r.exitCode, 0) << r.errLine().toStdString();
+  auto db = Database::open(DatabaseConfig::sqlite(f.path));
+  ASSERT_TRUE(db);
+  EXPECT_FALSE(ClinicalRecords(*db).patientByIdentifier("H-8"));
+  EXPECT_TRUE(ClinicalRecords(*db).patientByIdentifier("H-7"));
+}
+
+QStringList dataLines(const QString& file) {
+  QFile f(file);
+  EXPECT_TRUE(f.open(QIODevice::ReadOnly));
+  QStringList lines;
+  for (const QByteArray& l : f.readAll().split('\n'))
+    if (!l.isEmpty() && !l.startsWith('#')) lines << QString::fromUtf8(l);
+  return lines;
+}
+
+TEST(ExportCli, PosesAreWrittenInTheFitFormat) {
+  Fixture f;
+  const QString out = f.dir.filePath("poses.csv");
+  const CliResult r = runCli(
+      {"export", "--database", f.path, "--session", QString::number(f.sessionId), "--poses", out});
+  ASSERT_EQ(r.exitCode, 0) << r.errLine().toStdString();
+  QFile file(out);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  const QString text = QString::fromUtf8(file.readAll());
+  EXPECT_TRUE(text.startsWith("# ")) << text.left(200).toStdString();
+  EXPECT_TRUE(text.contains("mm")) << "units in the header comment";
+  const QStringList lines = dataLines(out);
+  ASSERT_FALSE(lines.isEmpty());
+  EXPECT_EQ(lines[0], "trial,A_x,A_y,A_z,B_x,B_y,B_z,C_x,C_y,C_z");
+  // The complete trial's 29 solved poses; the rejected trial and the unsolved pose left out.
+  ASSERT_EQ(lines.size(), 1 + 29);
+  EXPECT_EQ(lines[1], "flexion,0,1,-280,-30,5,-282,4,45,-281");
+  EXPECT_EQ(lines[29].section(',', 1, 1).toDouble(), 0.125 * 29);
+}
+
+TEST(ExportCli, FramesHoldEveryRawSampleWithUnits) {
+  Fixture f;
+  const QString out = f.dir.filePath("frames.csv");
+  ASSERT_EQ(runCli({"export", "--database", f.path, "--session", QString::number(f.sessionId),
+                    "--frames", out})
+                .exitCode,
+            0);
+  QFile file(out);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  EXPECT_TRUE(file.readAll().contains("m/s^2"));
+  const QStringList lines = dataLines(out);
+  ASSERT_EQ(lines.size(), 1 + 60);
+  EXPECT_TRUE(lines[0].startsWith("trial_id,trial,status,device_seq"));
+  const QStringList first = lines[1].split(',');
+  EXPECT_EQ(first.value(3), "0");
+  EXPECT_EQ(first.value(6), "100");
+  EXPECT_EQ(first.last(), "0102");
+}
+
+TEST(ExportCli, BadArgumentsAreNamed) {
+  Fixture f;
+  EXPECT_EQ(runCli({"export", "--database", f.path, "--poses", "x.csv"}).exitCode, 2);
+  const CliResult unknown = runCli(
+      {"export", "--database", f.path, "--session", "999", "--poses", f.dir.filePath("x.csv")});
+  EXPECT_EQ(unknown.exitCode, 1);
+  EXPECT_TRUE(unknown.errLine().contains("999")) << unknown.errLine().toStdString();
+  EXPECT_EQ(
+      runCli({"export", "--database", f.path, "--session", "abc", "--poses", "x.csv"}).exitCode, 2);
+  EXPECT_EQ(runCli({"export", "--database", f.path, "--session", "1"}).exitCode, 2);
+}
+
+}  // namespace
+}  // namespace turmell::test

@@ -1,0 +1,227 @@
+#include <gtest/gtest.h>
+
+#include <QSet>
+#include <QSqlQuery>
+
+#include "StorageTestSupport.h"
+
+namespace turmell::test {
+namespace {
+
+using namespace turmell::storage;
+
+class Records : public BackendTest {};
+
+TEST_P(Records, PatientRoundTripsEveryField) {
+  auto db = openOrFail();
+  ASSERT_TRUE(db);
+  ClinicalRecords records(*db);
+  const Patient p = samplePatient("H-001", "Anna Ferrer");
+  const WriteResult w = records.addPatient(p);
+  ASSERT_TRUE(w) << w.error.toStdString();
+  const auto back = records.patient(w.id);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->identifier, p.identifier);
+  EXPECT_EQ(back->name, p.name);
+  EXPECT_EQ(back->birthDate, p.birthDate);
+  EXPECT_EQ(back->sex, p.sex);
+  EXPECT_EQ(back->height_mm, p.height_mm);
+  EXPECT_EQ(back->weight_kg, p.weight_kg);
+  EXPECT_EQ(back->notes, p.notes);
+
+  Patient unknown;
+  unknown.identifier = "H-002";
+  unknown.name = "No Details";
+  const WriteResult w2 = records.addPatient(unknown);
+  ASSERT_TRUE(w2) << w2.error.toStdString();
+  const auto u = records.patient(w2.id);
+  ASSERT_TRUE(u);
+  EXPECT_FALSE(u->birthDate.isValid());
+  EXPECT_FALSE(u->height_mm);
+  EXPECT_FALSE(u->weight_kg);
+}
+
+TEST_P(Records, DuplicateIdentifierIsRefusedWithAMessage) {
+  auto db = openOrFail();
+  ASSERT_TRUE(db);
+  ClinicalRecords records(*db);
+  ASSERT_TRUE(records.addPatient(samplePatient("H-001", "Anna")));
+  const WriteResult w = records.addPatient(samplePatient("H-001", "Bruno"));
+  EXPECT_FALSE(w);
+  EXPECT_TRUE(w.error.contains("already exists")) << w.error.toStdString();
+  EXPECT_EQ(records.patients().size(), 1u);
+}
+
+TEST_P(Records, InvalidValuesAreRefusedNamingTheField) {
+  auto db = openOrFail();
+  ASSERT_TRUE(db);
+  ClinicalRecords records(*db);
+  Patient p = samplePatient("H-9", "Carla");
+  p.height_mm = 17.0;  // cm typed as m
+  EXPECT_TRUE(records.addPatient(p).error.contains("height"));
+  p = samplePatient("H-9", " ");
+  EXPECT_TRUE(records.addPatient(p).error.contains("name"));
+  p = samplePatient("H-9", "Carla");
+  p.birthDate = QDate::currentDate().addDays(3);
+  EXPECT_TRUE(records.addPatient(p).error.contains("birth date"));
+  EXPECT_TRUE(records.patients().empty());
+}
+
+TEST_P(Records, SearchMatchesNameOrIdentifierIgnoringCase) {
+  auto db = openOrFail();
+  ASSERT_TRUE(db);
+  ClinicalRecords records(*db);
+  ASSERT_TRUE(records.addPatient(samplePatient("H-100", "Anna Ferrer")));
+  ASSERT_TRUE(records.addPatient(samplePatient("H-200", "Bruno Ruiz")));
+  ASSERT_TRUE(records.addPatient(samplePatient("X-300", "Carla Ferrer")));
+  EXPECT_EQ(records.patients("ferrer").size(), 2u);
+  EXPECT_EQ(records.patients("h-").size(), 2u);
+  EXPECT_EQ(records.patients("X-3").size(), 1u);
+  EXPECT_EQ(records.patients("100%").size(), 1u);  // wildcards are literal text, not patterns
+  EXPECT_EQ(records.patients().size(), 3u);
+  EXPECT_TRUE(records.patients("nobody").empty());
+}
+
+TEST_P(Records, SessionsTrialsAndResultsHangOffTheirPatient) {
+  auto db = openOrFail();
+  ASSERT_TRUE(db);
+  ClinicalRecords records(*db);
+  const qint64 pid = records.addPatient(samplePatient("H-1", "Anna")).id;
+  const WriteResult examiner = records.ensureExaminer("Dr. Puig");
+  ASSERT_TRUE(examiner);
+  EXPECT_EQ(records.ensureExaminer("Dr. Puig").id, examiner.id);
+  const WriteResult device = records.ensureDevice("TM-0001", R"({"geometry":"prototype"})");
+  ASSERT_TRUE(device);
+
+  Calibration cal;
+  cal.deviceId = device.id;
+  cal.examinerId = examiner.id;
+  cal.calibratedAt = QDateTime(QDate(2026, 3, 1), QTime(9, 30), Qt::UTC);
+  cal.rmsResidual_mm = 0.42;
+  for (int i = 0; i < 7; ++i)
+    cal.sensors[std::size_t(i)] = SensorCalibration{i, 10.0 + i, 0.125 + 0.001 * i, 0.01 * i};
+  const WriteResult c = records.addCalibration(cal);
+  ASSERT_TRUE(c) << c.error.toStdString();
+  const auto calBack = records.calibration(c.id);
+  ASSERT_TRUE(calBack);
+  EXPECT_EQ(calBack->calibratedAt, cal.calibratedAt);
+  ASSERT_TRUE(calBack->sensors[6]);
+  EXPECT_DOUBLE_EQ(calBack->sensors[6]->scale_mm_per_count, 0.131);
+  EXPECT_EQ(records.calibrationsOfDevice(device.id).size(), 1u);
+
+  Session older;
+  older.patientId = pid;
+  older.side = Side::Left;
+  older.startedAt = QDateTime(QDate(2026, 1, 10), QTime(10, 0), Qt::UTC);
+  older.examinerId = examiner.id;
+  older.deviceId = device.id;
+  older.calibrationId = c.id;
+  Session newer = older;
+  newer.side = Side::Right;
+  newer.startedAt = older.startedAt.addDays(30);
+  newer.notes = "after treatment";
+  const qint64 s1 = records.addSession(older).id;
+  const qint64 s2 = records.addSession(newer).id;
+  ASSERT_GT(s1, 0);
+  ASSERT_GT(s2, 0);
+  const auto sessions = records.sessionsOfPatient(pid);
+  ASSERT_EQ(sessions.size(), 2u);
+  EXPECT_EQ(sessions[0].id, s2);  // newest first
+  EXPECT_EQ(sessions[0].side, Side::Right);
+  EXPECT_EQ(sessions[0].notes, "after treatment");
+  EXPECT_EQ(sessions[1].calibrationId, c.id);
+
+  Registration reg;
+  reg.sessionId = s1;
+  reg.mmp_mm = Eigen::Vector3d(12.5, -40.0, -250.0);
+  reg.mlp_mm = Eigen::Vector3d(-8.0, 38.5, -262.0);
+  ASSERT_TRUE(records.addRegistration(reg));
+  const auto regs = records.registrationsOfSession(s1);
+  ASSERT_EQ(regs.size(), 1u);
+  EXPECT_EQ(regs[0].mlp_mm, reg.mlp_mm);
+
+  const WriteResult t = records.beginTrial(s1, TrialKind::Flexion, 1767000000000);
+  ASSERT_TRUE(t) << t.error.toStdString();
+  const auto trials = records.trialsOfSession(s1);
+  ASSERT_EQ(trials.size(), 1u);
+  EXPECT_EQ(trials[0].kind, TrialKind::Flexion);
+  EXPECT_EQ(trials[0].status, TrialStatus::Recording);
+
+  Result res;
+  res.sessionId = s1;
+  res.method = "poe";
+  res.softwareVersion = "0.1.0";
+  res.parameters = R"({"robust_loss":"huber"})";
+  res.tc.point_mm = Eigen::Vector3d(1, 0, -50);
+  res.tc.direction = Eigen::Vector3d(0.1, 0.99, 0.0).normalized();
+  res.tc.directionCi95_deg = 2.5;
+  res.st.direction = Eigen::Vector3d(0.6, 0.2, 0.77).normalized();
+  res.dorsiflexion_deg = 18.0;
+  res.rms_mm = 0.8;
+  ASSERT_TRUE(records.addResult(res));
+  const auto results = records.resultsOfSession(s1);
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_EQ(results[0].tc.direction, res.tc.direction);
+  EXPECT_EQ(results[0].tc.directionCi95_deg, 2.5);
+  EXPECT_FALSE(results[0].tc.pointCi95_mm);
+  EXPECT_EQ(results[0].parameters, res.parameters);
+  EXPECT_EQ(results[0].dorsiflexion_deg, 18.0);
+
+  // Deleting the patient takes everything of theirs with it (and nothing else).
+  const qint64 other = records.addPatient(samplePatient("H-2", "Bruno")).id;
+  Session os = older;
+  os.patientId = other;
+  ASSERT_TRUE(records.addSession(os));
+  ASSERT_TRUE(records.removePatient(pid));
+  EXPECT_TRUE(records.sessionsOfPatient(pid).empty());
+  EXPECT_TRUE(records.trialsOfSession(s1).empty());
+  EXPECT_TRUE(records.resultsOfSession(s1).empty());
+  EXPECT_EQ(records.sessionsOfPatient(other).size(), 1u);
+}
+
+TEST_P(Records, ForeignKeysAreEnforced) {
+  auto db = openOrFail();
+  ASSERT_TRUE(db);
+  ClinicalRecords records(*db);
+  Session s;
+  s.patientId = 4242;
+  s.startedAt = QDateTime::currentDateTimeUtc();
+  const WriteResult w = records.addSession(s);
+  EXPECT_FALSE(w);
+  EXPECT_TRUE(w.error.contains("does not exist")) << w.error.toStdString();
+}
+
+TEST_P(Records, EveryQuantityColumnHasItsUnitStored) {
+  auto db = openOrFail();
+  ASSERT_TRUE(db);
+  QSet<QString> listed;
+  QSqlQuery u(db->connection());
+  ASSERT_TRUE(u.exec("SELECT table_name, column_name, unit FROM units"));
+  while (u.next()) {
+    EXPECT_FALSE(u.value(2).toString().isEmpty());
+    listed.insert(u.value(0).toString() + "." + u.value(1).toString());
+  }
+  const QStringList suffixes{"_mm", "_kg", "_deg", "_ms", "_us", "_mps2", "_dps", "_at"};
+  int quantities = 0;
+  for (const QString& table : {"patients", "calibrations", "calibration_sensors", "sessions",
+                               "registrations", "trials", "samples", "poses", "results"}) {
+    QSqlQuery q(db->connection());
+    ASSERT_TRUE(q.exec(QString("SELECT * FROM %1 WHERE 1 = 0").arg(table)));
+    const QSqlRecord rec = q.record();
+    for (int i = 0; i < rec.count(); ++i) {
+      const QString col = rec.fieldName(i);
+      if (std::none_of(suffixes.begin(), suffixes.end(),
+                       [&](const QString& s) { return col.endsWith(s); }) &&
+          !col.contains("_dir_") && !col.startsWith("count_"))
+        continue;
+      ++quantities;
+      EXPECT_TRUE(listed.contains(table + "." + col)) << (table + "." + col).toStdString();
+    }
+  }
+  EXPECT_GT(quantities, 60);
+}
+
+TURMELL_BOTH_BACKENDS(Records);
+
+}  // namespace
+}  // namespace turmell::test
