@@ -16,7 +16,8 @@ if(TURMELL_BUILD_FIRMWARE AND TARGET firmware AND TURMELL_SIMAVR_FOUND)
       SimavrDevice.cpp
       FirmwareSimavrTest.cpp
     LIBS Turmell::core PkgConfig::TURMELL_SIMAVR elf
-    TIMEOUT 600)
+    TIMEOUT 600
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan-simavr.supp")
   target_compile_definitions(firmware_simavr_tests PRIVATE
     TURMELL_FIRMWARE_ELF="${TURMELL_FIRMWARE_ELF}")
   add_dependencies(firmware_simavr_tests firmware)

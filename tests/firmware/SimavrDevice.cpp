@@ -1,5 +1,7 @@
 #include "SimavrDevice.h"
 
+#include <cstdlib>
+
 extern "C" {
 #include <avr_adc.h>
 #include <avr_uart.h>
@@ -14,6 +16,17 @@ namespace {
 
 constexpr std::uint32_t kCpu_hz = 16000000;
 
+// avr_load_firmware() copies the image; elf_read_firmware()'s buffers are ours to free.
+void releaseFirmware(elf_firmware_t& f) {
+  std::free(f.flash);
+  std::free(f.eeprom);
+  std::free(f.fuse);
+  std::free(f.lockbits);
+  for (std::uint32_t i = 0; i < f.symbolcount; ++i) std::free(f.symbol[i]);
+  std::free(f.symbol);
+  f = elf_firmware_t{};
+}
+
 }  // namespace
 
 SimavrDevice::SimavrDevice(const std::string& elfPath) {
@@ -24,6 +37,7 @@ SimavrDevice::SimavrDevice(const std::string& elfPath) {
   avr_init(avr);
   firmware.frequency = kCpu_hz;
   avr_load_firmware(avr, &firmware);
+  releaseFirmware(firmware);
   avr->frequency = kCpu_hz;
   avr->vcc = avr->avcc = avr->aref = 5000;
 
