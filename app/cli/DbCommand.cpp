@@ -5,6 +5,8 @@
 #include <QSqlError>
 #include <QSqlQuery>
 
+#include <QLoggingCategory>
+
 #include "CliCommon.h"
 #include "Commands.h"
 #include "turmell/storage/AuditLog.h"
@@ -171,6 +173,9 @@ int runBackupOrRestore(const QStringList& arguments, bool restore) {
 }  // namespace
 
 int runDb(const QStringList& arguments) {
+  // The one-line error on stderr says what the storage log would; QT_LOGGING_RULES still wins.
+  QLoggingCategory::setFilterRules(
+      QStringLiteral("turmell.storage.info=false\nturmell.storage.warning=false"));
   const QString sub = arguments.value(1);
   QStringList rest = arguments.mid(2);
   rest.prepend(QStringLiteral("db ") + sub);

@@ -3,6 +3,8 @@
 #include <QSaveFile>
 #include <QTextStream>
 
+#include <QLoggingCategory>
+
 #include "CliCommon.h"
 #include "Commands.h"
 #include "turmell/Version.h"
@@ -36,6 +38,9 @@ bool writeFile(const QString& path, const QString& text, const QString& command)
 }  // namespace
 
 int runExport(const QStringList& arguments) {
+  // The one-line error on stderr says what the storage log would; QT_LOGGING_RULES still wins.
+  QLoggingCategory::setFilterRules(
+      QStringLiteral("turmell.storage.info=false\nturmell.storage.warning=false"));
   const QString command = QStringLiteral("export");
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral(

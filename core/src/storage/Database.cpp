@@ -23,7 +23,7 @@
 #include <cerrno>
 #endif
 
-Q_LOGGING_CATEGORY(lcStorage, "turmell.storage")
+Q_LOGGING_CATEGORY(lcStorage, "turmell.storage", QtInfoMsg)
 
 namespace turmell::storage {
 namespace {
