@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "CrcDistance.h"
 #include "turmell/protocol/WireProtocol.h"
 
 using namespace turmell::protocol;
@@ -99,4 +100,11 @@ TEST(Crc32c, DetectsEveryErrorOfUpToFourBitsInTheLargestFrame) {
     weight3 += std::binary_search(pairs.begin(), pairs.end(), s) ? 1 : 0;
   }
   EXPECT_EQ(weight3, 0u);
+}
+
+TEST(Crc32c, DetectsEveryErrorOfUpToFiveBitsInASampleFrame) {
+  const auto m = turmell::protocol::test::undetectedErrors(kSamplePayloadBytes, true);
+  EXPECT_EQ(m.codewordBits, (kSamplePayloadBytes + kCrcBytes) * 8);
+  EXPECT_EQ(m.weight4, 0u);
+  EXPECT_EQ(m.weight3or5, 0u);
 }
