@@ -5,20 +5,11 @@
 
 namespace turmell::acquisition {
 
-namespace {
-
-// EWMA weight of one step dt for time constant tau (1: no smoothing).
-double weight(double dt_ms, double tau_ms) {
-  if (tau_ms <= 0.0) return 1.0;
-  return 1.0 - std::exp(-dt_ms / tau_ms);
-}
-
-}  // namespace
-
 JerkTrigger::JerkTrigger(JerkTriggerOptions options) : m_options(options) {}
 
 void JerkTrigger::reset() {
   m_primed = false;
+  m_points.clear();
   m_inTrial = false;
   m_jerk = 0.0;
 }
@@ -45,27 +36,35 @@ TriggerEvent JerkTrigger::feed(std::uint64_t t_us, const Eigen::Vector3d& imu1_g
   const Eigen::Vector3d dr = imu2_g - imu1_g;
   if (!m_primed || t_us <= m_lastTime_us) {
     // First sample, or time went backwards (a new boot): start over.
-    const bool wasPrimed = m_primed;
+    const bool wasInTrial = m_primed && m_inTrial;
     m_primed = true;
     m_firstTime_us = t_us;
     m_lastTime_us = t_us;
-    m_dr = dr;
+    m_points.assign(1, Point{t_us, dr});
     m_jerk = 0.0;
-    if (wasPrimed && m_inTrial) {
-      m_inTrial = false;
-      return TriggerEvent::Discarded;
-    }
-    return TriggerEvent::None;
+    m_inTrial = false;
+    return wasInTrial ? TriggerEvent::Discarded : TriggerEvent::None;
   }
-  const double dt_ms = (t_us - m_lastTime_us) * 1e-3;
   m_lastTime_us = t_us;
-  const double w = weight(dt_ms, m_options.smoothing_ms);
-  const Eigen::Vector3d previous = m_dr;
-  m_dr += w * (dr - m_dr);
-  const double jerk = (m_dr - previous).norm() / (dt_ms * 1e-3);
-  m_jerk += w * (jerk - m_jerk);
+  m_points.push_back({t_us, dr});
+  const auto window_us = static_cast<std::uint64_t>(m_options.window_ms * 1000.0);
+  while (t_us - m_points.front().t_us >= 2 * window_us) m_points.pop_front();
+  if (t_us - m_firstTime_us < 2 * window_us - window_us / 10) return TriggerEvent::None;
 
-  if ((t_us - m_firstTime_us) * 1e-3 < m_options.settle_ms) return TriggerEvent::None;
+  // The two windows: (t − 2w, t − w] and (t − w, t].
+  Eigen::Vector3d sum[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  double time[2] = {0.0, 0.0};
+  int n[2] = {0, 0};
+  for (const Point& p : m_points) {
+    const int w = (t_us - p.t_us < window_us) ? 1 : 0;
+    sum[w] += p.dr;
+    time[w] += static_cast<double>(p.t_us - m_firstTime_us);
+    ++n[w];
+  }
+  if (n[0] == 0 || n[1] == 0) return TriggerEvent::None;
+  const double dt_s = (time[1] / n[1] - time[0] / n[0]) * 1e-6;
+  if (dt_s <= 0.0) return TriggerEvent::None;
+  m_jerk = (sum[1] / n[1] - sum[0] / n[0]).norm() / dt_s;
 
   if (!m_inTrial) {
     if (m_jerk > m_options.startThreshold_gps) {

@@ -1,6 +1,6 @@
 #include "turmell/acquisition/SerialTransport.h"
 
-#include <QFileInfo>
+#include <QCoreApplication>
 #include <QSerialPortInfo>
 
 #include "SerialWorker.h"
@@ -215,6 +215,8 @@ void SerialTransport::open() {
 
 void SerialTransport::close() {
   QMetaObject::invokeMethod(m_worker, &SerialWorker::stop, Qt::BlockingQueuedConnection);
+  // Deliver what the worker reported up to its stop, so that state() is Closed on return.
+  QCoreApplication::sendPostedEvents(this, QEvent::MetaCall);
 }
 
 void SerialTransport::write(const QByteArray& bytes) {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <deque>
 #include <optional>
 
 // The capture trigger of paper §2.5.1. The relative acceleration dr = IMU2 − IMU1 (g) is constant
@@ -13,18 +14,19 @@
 //
 // The paper ends the capture "when the jerk crosses zero again"; a measured jerk never reaches
 // zero (noise) and does reach it in the middle of every reversal of a movement, so a threshold
-// with a hold time replaces the zero crossing. dr is smoothed (EWMA, time constant smoothing_ms)
-// before differencing, and the jerk itself too, because at 200 Hz the per-sample change of a
-// slow ankle movement is smaller than the accelerometer noise.
+// with a hold time replaces the zero crossing. And at 200 Hz the change of dr between two samples
+// of a slow ankle movement is smaller than the accelerometer noise, so the difference is taken
+// between the means of two adjacent windows of window_ms each:
+//   jrk = |mean(dr over the last window) − mean(dr over the window before)| / (t̄_last − t̄_before).
+// Its noise falls as window^(-3/2); its delay is about one window.
 namespace turmell::acquisition {
 
 struct JerkTriggerOptions {
-  double startThreshold_gps = 0.12;  // g/s
-  double stopThreshold_gps = 0.06;   // g/s (hysteresis: ≤ startThreshold)
-  double hold_ms = 400.0;            // below stopThreshold this long ends the trial
-  double smoothing_ms = 40.0;        // EWMA time constant of dr and of the jerk (0: none)
+  double startThreshold_gps = 0.15;  // g/s
+  double stopThreshold_gps = 0.09;   // g/s (hysteresis: ≤ startThreshold)
+  double hold_ms = 600.0;            // below stopThreshold this long ends the trial
+  double window_ms = 100.0;          // length of each of the two averaging windows
   double minDuration_ms = 250.0;     // shorter trials are discarded as bumps
-  double settle_ms = 200.0;          // ignore the first samples while the filters settle
 };
 
 enum class TriggerEvent { None, Started, Ended, Discarded };
@@ -50,7 +52,10 @@ class JerkTrigger {
                     const Eigen::Vector3d& imu2_g);
 
   bool inTrial() const { return m_inTrial; }
-  double jerk_gps() const { return m_jerk; }  // the smoothed jerk after the last sample
+  double jerk_gps() const {
+    return m_jerk;
+  }  // the jerk after the last sample (0 until two
+     // windows of samples were seen)
   // Start of the trial in progress.
   std::optional<std::uint64_t> trialStart_us() const;
   // The last trial that ended (or was discarded).
@@ -64,10 +69,14 @@ class JerkTrigger {
 
  private:
   JerkTriggerOptions m_options;
+  struct Point {
+    std::uint64_t t_us;
+    Eigen::Vector3d dr;
+  };
   bool m_primed = false;
   std::uint64_t m_firstTime_us = 0;
   std::uint64_t m_lastTime_us = 0;
-  Eigen::Vector3d m_dr = Eigen::Vector3d::Zero();
+  std::deque<Point> m_points;  // the last two windows
   double m_jerk = 0.0;
   bool m_inTrial = false;
   std::uint64_t m_lastAbove_us = 0;

@@ -35,7 +35,7 @@ struct PipelineOptions {
   CountsSource counts = CountsSource::DeviceEwma;
   double hostAlpha = 0.25;  // HostEwma only
   PoseMethod pose = PoseMethod::Analytic;
-  double tangentTolerance_mm = 1.0;  // analytic: near-tangent spheres under noise still solve
+  double tangentTolerance_mm = 3.0;  // analytic: near-tangent spheres under noise still solve
   bool keepRawFrames = false;        // copy each sample frame's wire bytes into Sample::rawFrame
 };
 

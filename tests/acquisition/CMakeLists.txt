@@ -1,0 +1,18 @@
+turmell_add_test(acquisition_tests
+  SOURCES
+    AcquisitionTestUtil.h
+    SimulatedDeviceTest.cpp
+    PipelineTest.cpp
+    JerkTriggerTest.cpp
+    RawStreamFileTest.cpp
+    TransportTest.cpp
+  LIBS Turmell::core
+  TIMEOUT 600)
+
+# Serial transport over socat pseudo-terminals (skipped without socat).
+turmell_add_test(acquisition_serial_tests
+  SOURCES
+    AcquisitionTestUtil.h
+    SerialTransportTest.cpp
+  LIBS Turmell::core Qt6::SerialPort
+  TIMEOUT 300)

@@ -1,0 +1,174 @@
+#include "turmell/acquisition/SerialTransport.h"
+
+#include <gtest/gtest.h>
+
+#include <QElapsedTimer>
+#include <QSerialPort>
+#include <QTemporaryDir>
+#include <QTimer>
+
+#include "AcquisitionTestUtil.h"
+#include "turmell/acquisition/DeviceLink.h"
+#include "turmell/acquisition/SimulatedDevice.h"
+
+namespace turmell::acquisition {
+namespace {
+
+using test::PtyPair;
+using test::waitFor;
+
+// The simulated device on the far end of a pty: it answers what the host writes and streams in
+// real time. Reopening it resets the device, as opening its port resets a Mega.
+class PtyDevice : public QObject {
+ public:
+  explicit PtyDevice(QString path, SimulatorOptions o = {}) : m_path(std::move(path)), m_device(o) {
+    connect(&m_port, &QSerialPort::readyRead, this, [this] {
+      const QByteArray b = m_port.readAll();
+      m_device.receive(test::asSpan(b));
+    });
+    connect(&m_port, &QSerialPort::errorOccurred, this, [this](QSerialPort::SerialPortError e) {
+      if (e != QSerialPort::NoError && e != QSerialPort::TimeoutError && m_port.isOpen()) {
+        m_port.close();
+      }
+    });
+    connect(&m_timer, &QTimer::timeout, this, [this] {
+      const auto target = m_offset_us + static_cast<std::uint64_t>(m_clock.nsecsElapsed() / 1000);
+      const auto bytes = m_device.advanceTo(std::max(target, m_device.now_us()));
+      if (m_port.isOpen() && !bytes.empty()) m_port.write(test::toQt(bytes));
+    });
+    m_clock.start();
+  }
+
+  bool open(bool reset) {
+    m_port.setPortName(m_path);
+    if (!m_port.open(QIODevice::ReadWrite)) return false;
+    m_offset_us = m_device.now_us();
+    m_clock.restart();
+    if (reset) m_device.reset();
+    m_timer.start(5);
+    return true;
+  }
+  bool isOpen() const { return m_port.isOpen(); }
+  SimulatedDevice& device() { return m_device; }
+
+ private:
+  QString m_path;
+  SimulatedDevice m_device;
+  QSerialPort m_port;
+  QTimer m_timer;
+  QElapsedTimer m_clock;
+  std::uint64_t m_offset_us = 0;
+};
+
+class SerialTransportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!PtyPair::available()) GTEST_SKIP() << "socat is not installed";
+    ASSERT_TRUE(m_dir.isValid());
+    m_pty = std::make_unique<PtyPair>(m_dir.path());
+    ASSERT_TRUE(m_pty->start());
+  }
+
+  QTemporaryDir m_dir;
+  std::unique_ptr<PtyPair> m_pty;
+};
+
+TEST_F(SerialTransportTest, StreamsFromADeviceOnAPseudoTerminal) {
+  PtyDevice dev(m_pty->b());
+  ASSERT_TRUE(dev.open(false));
+  SerialOptions so;
+  so.portPath = m_pty->a();
+  so.expectedSerial = dev.device().options().deviceSerial;
+  SerialTransport transport(so);
+  DeviceLink link(dev.device().options().profile);
+  std::vector<Sample> samples;
+  QObject::connect(&link, &DeviceLink::sampleReady,
+                   [&samples](const Sample& s) { samples.push_back(s); });
+  link.setTransport(&transport);
+  link.startStreaming();
+  transport.open();
+  ASSERT_TRUE(waitFor([&] { return transport.state() == TransportState::Connected; }));
+  EXPECT_EQ(transport.deviceSerial(), so.expectedSerial);
+  ASSERT_TRUE(waitFor([&] { return samples.size() >= 100; }));
+  EXPECT_EQ(link.counters().decoder.framesBad(), 0u);
+  EXPECT_EQ(link.counters().posesFailed, 0u);
+  transport.close();
+  EXPECT_EQ(transport.state(), TransportState::Closed);
+}
+
+TEST_F(SerialTransportTest, ReconnectsAfterThePortDisappearsAndRecordsTheGap) {
+  PtyDevice dev(m_pty->b());
+  ASSERT_TRUE(dev.open(false));
+  SerialOptions so;
+  so.portPath = m_pty->a();
+  SerialTransport transport(so);
+  DeviceLink link(dev.device().options().profile);
+  std::vector<Sample> samples;
+  QObject::connect(&link, &DeviceLink::sampleReady,
+                   [&samples](const Sample& s) { samples.push_back(s); });
+  std::vector<ConnectionGap> gaps;
+  QObject::connect(&transport, &Transport::gapRecorded,
+                   [&gaps](ConnectionGap g) { gaps.push_back(g); });
+  link.setTransport(&transport);
+  link.startStreaming();
+  transport.open();
+  ASSERT_TRUE(waitFor([&] { return samples.size() >= 50; }));
+  const std::uint16_t firstBoot = samples.back().bootId;
+
+  m_pty->stop();  // unplugged
+  ASSERT_TRUE(waitFor([&] { return transport.state() == TransportState::Reconnecting; }));
+
+  ASSERT_TRUE(m_pty->start());  // plugged in again
+  ASSERT_TRUE(waitFor([&] { return dev.open(true); }));
+  ASSERT_TRUE(waitFor([&] { return transport.state() == TransportState::Connected; }));
+  ASSERT_EQ(gaps.size(), 1u);
+  EXPECT_GT(gaps[0].restored_us, gaps[0].lost_us);
+  // The link restarted streaming on the new boot.
+  ASSERT_TRUE(waitFor([&] {
+    return std::count_if(samples.begin(), samples.end(),
+                         [&](const Sample& s) { return s.bootId != firstBoot; }) >= 50;
+  }));
+  EXPECT_EQ(transport.gaps().size(), 1u);
+  EXPECT_GE(link.counters().decoder.reboots, 1u);
+}
+
+TEST_F(SerialTransportTest, RefusesADeviceWithAnotherSerial) {
+  PtyDevice dev(m_pty->b());
+  ASSERT_TRUE(dev.open(false));
+  SerialOptions so;
+  so.portPath = m_pty->a();
+  so.expectedSerial = dev.device().options().deviceSerial + 1;
+  SerialTransport transport(so);
+  QStringList errors;
+  QObject::connect(&transport, &Transport::errorOccurred,
+                   [&errors](const QString& m) { errors << m; });
+  transport.open();
+  ASSERT_TRUE(waitFor([&] { return transport.state() == TransportState::Failed; }));
+  ASSERT_FALSE(errors.isEmpty());
+  EXPECT_TRUE(errors.back().contains(QStringLiteral("not the expected")));
+}
+
+TEST(SerialTransport, ReportsAMissingPortOnceAndKeepsTrying) {
+  QTemporaryDir dir;
+  SerialOptions so;
+  so.portPath = dir.filePath(QStringLiteral("no-such-tty"));
+  so.retryInterval_ms = 20;
+  SerialTransport transport(so);
+  QStringList errors;
+  QObject::connect(&transport, &Transport::errorOccurred,
+                   [&errors](const QString& m) { errors << m; });
+  transport.open();
+  ASSERT_TRUE(waitFor([&] { return transport.state() == TransportState::Reconnecting; }));
+  waitFor([] { return false; }, 300);  // several retries
+  ASSERT_EQ(errors.size(), 1);
+  EXPECT_TRUE(errors[0].contains(so.portPath));
+
+  so.reconnect = false;
+  SerialTransport once(so);
+  once.open();
+  ASSERT_TRUE(waitFor([&] { return once.state() == TransportState::Failed; }));
+  EXPECT_TRUE(transport.description().contains(QString::number(kDefaultBaud)));
+}
+
+}  // namespace
+}  // namespace turmell::acquisition
