@@ -15,7 +15,7 @@ if(TURMELL_BUILD_FIRMWARE AND TARGET firmware AND TURMELL_SIMAVR_FOUND)
       SimavrDevice.h
       SimavrDevice.cpp
       FirmwareSimavrTest.cpp
-    LIBS Turmell::core PkgConfig::TURMELL_SIMAVR elf
+    LIBS Turmell::core Turmell::firmware_logic PkgConfig::TURMELL_SIMAVR elf
     TIMEOUT 600
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan-simavr.supp")
   target_compile_definitions(firmware_simavr_tests PRIVATE

@@ -3,15 +3,19 @@
 // Arduino core, timer and UART set-up, interrupts, the I²C driver with no IMU on the bus.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "Firmware.h"
+#include "HostBoard.h"
 #include "SimavrDevice.h"
 #include "turmell/protocol/Decoder.h"
 #include "turmell/protocol/Encoder.h"
 
 using namespace turmell::protocol;
 using turmell::test::SimavrDevice;
+using Bytes = std::vector<std::uint8_t>;
 
 namespace {
 
@@ -174,4 +178,58 @@ TEST(FirmwareSimavr, SustainsTheMaximumRateWithoutImus) {
   EXPECT_EQ(st.droppedSamples, 0u);
   EXPECT_EQ(st.txOverflowFrames, 0u);
   EXPECT_EQ(s.decoder.counters().seqGaps, 0u);
+}
+
+// The host build of the firmware logic (what a simulated device runs) sends the same frames as
+// the image: the boot announcement byte for byte, and samples equal in everything but the
+// device clock's start-up offset and its 4 µs steps.
+TEST(FirmwareSimavr, HostBuildOfTheLogicSendsTheSameFramesAsTheImage) {
+  Session image;
+  ASSERT_TRUE(image.device.ok());
+  turmell::firmware::HostBoard board;
+  turmell::firmware::Firmware logic(board);
+  board.imu[0].present = false;
+  board.imu[1].present = false;
+  for (int c = 0; c < kChannelCount; ++c) {
+    image.device.setAdc_mV(c, static_cast<std::uint32_t>(200 + 650 * c));
+  }
+  image.run(120);
+  ASSERT_FALSE(image.samples().empty());
+  // The same conversions as simavr's ADC model made (its rounding is not the firmware's).
+  for (int c = 0; c < kChannelCount; ++c) {
+    board.adc_counts[c] = image.samples().front().sample()->raw_counts[c];
+  }
+  logic.begin();
+  board.run(logic, 120000);
+  Decoder hostDecoder;
+  std::vector<DecodedFrame> host;
+  hostDecoder.feed(board.tx, host);
+
+  ASSERT_GE(image.frames.size(), 20u);
+  ASSERT_GE(host.size(), 20u);
+  // Identify: identical bytes (same first bytes on the wire: 0x00, then the frame).
+  const Bytes imageIdentify = encodeFrame(0, 0, *image.frames[0].identify());
+  ASSERT_NE(host[0].identify(), nullptr);
+  EXPECT_EQ(encodeFrame(0, 0, *host[0].identify()), imageIdentify);
+  EXPECT_TRUE(std::equal(imageIdentify.begin(), imageIdentify.end(), board.tx.begin() + 1));
+
+  const auto imageSamples = image.samples();
+  std::vector<DecodedFrame> hostSamples;
+  for (const auto& f : host) {
+    if (f.sample()) hostSamples.push_back(f);
+  }
+  const std::size_t n = std::min(imageSamples.size(), hostSamples.size());
+  ASSERT_GE(n, 20u);
+  for (std::size_t i = 0; i < n; ++i) {
+    SamplePayload a = *imageSamples[i].sample();
+    SamplePayload b = *hostSamples[i].sample();
+    EXPECT_EQ(imageSamples[i].header.sequence, hostSamples[i].header.sequence);
+    // The image starts its timer after the Arduino core's start-up: compare the clocks from
+    // the first sample on.
+    const double imageTime = double(imageSamples[i].deviceTime_us - imageSamples[0].deviceTime_us);
+    const double hostTime = double(hostSamples[i].deviceTime_us - hostSamples[0].deviceTime_us);
+    EXPECT_NEAR(imageTime, hostTime, 8.0) << i;
+    a.deviceTime_us = b.deviceTime_us = 0;
+    EXPECT_EQ(encodeFrame(0, 0, a), encodeFrame(0, 0, b)) << "sample " << i;
+  }
 }
