@@ -9,9 +9,60 @@ target_include_directories(turmell_ui
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 
 target_link_libraries(turmell_ui
-  PUBLIC Turmell::core Qt6::Widgets
-  PRIVATE Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput Qt6::Charts Qt6::PrintSupport)
+  PUBLIC Turmell::core Qt6::Widgets Qt6::Charts
+  PRIVATE Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput Qt6::PrintSupport)
 
 target_sources(turmell_ui PRIVATE
+  include/turmell/ui/AppSettings.h
+  include/turmell/ui/CaptureView.h
+  include/turmell/ui/ConnectionDialog.h
+  include/turmell/ui/LivePlots.h
+  include/turmell/ui/LiveView.h
   include/turmell/ui/MainWindow.h
-  src/MainWindow.cpp)
+  include/turmell/ui/ManifoldChart.h
+  include/turmell/ui/ManifoldSurfaceView.h
+  include/turmell/ui/NoticeBar.h
+  include/turmell/ui/PatientPanel.h
+  include/turmell/ui/PlatformView.h
+  include/turmell/ui/ReportView.h
+  include/turmell/ui/ResultsView.h
+  include/turmell/ui/Scene3DWidget.h
+  include/turmell/ui/SettingsDialog.h
+  include/turmell/ui/StatusBanner.h
+  include/turmell/ui/ViewState.h
+  src/AppSettings.cpp
+  src/CaptureView.cpp
+  src/ConnectionDialog.cpp
+  src/LivePlots.cpp
+  src/LiveView.cpp
+  src/MainWindow.cpp
+  src/ManifoldChart.cpp
+  src/ManifoldSurfaceView.cpp
+  src/NoticeBar.cpp
+  src/PatientPanel.cpp
+  src/PlatformView.cpp
+  src/ReportView.cpp
+  src/ResultsView.cpp
+  src/Scene3D.cpp
+  src/Scene3D.h
+  src/Scene3DWidget.cpp
+  src/SettingsDialog.cpp
+  src/StatusBanner.cpp)
+
+# The Spanish translation, embedded as :/i18n/turmell_es.qm. English is the source language.
+set(TURMELL_TS_FILES "${PROJECT_SOURCE_DIR}/translations/turmell_es.ts")
+set(TURMELL_TS_SOURCE_DIRS "${PROJECT_SOURCE_DIR}/ui" "${PROJECT_SOURCE_DIR}/app/gui")
+set(TURMELL_TS_SOURCE_DIRS ${TURMELL_TS_SOURCE_DIRS} PARENT_SCOPE)
+qt_add_translations(turmell_ui
+  TS_FILES ${TURMELL_TS_FILES}
+  RESOURCE_PREFIX /i18n
+  LUPDATE_OPTIONS -locations none)
+find_program(TURMELL_LUPDATE lupdate HINTS /usr/lib/qt6/bin "${QT6_INSTALL_PREFIX}/lib/qt6/bin")
+set(TURMELL_LUPDATE "${TURMELL_LUPDATE}" CACHE FILEPATH "lupdate of Qt 6")
+# Regenerates the .ts from ui/ and app/gui/ (the only sources with user-visible strings).
+add_custom_target(turmell_update_translations
+  COMMAND "${CMAKE_COMMAND}" -DLUPDATE=${TURMELL_LUPDATE} -DTS=${TURMELL_TS_FILES}
+          "-DSOURCE_DIRS=${TURMELL_TS_SOURCE_DIRS}" -DMODE=update
+          -P "${PROJECT_SOURCE_DIR}/translations/CheckTranslations.cmake"
+  COMMENT "Updating translations/turmell_es.ts"
+  VERBATIM)

@@ -1,3 +1,8 @@
-add_executable(turmell main.cpp)
+add_executable(turmell
+  main.cpp
+  LinkWorker.cpp
+  LinkWorker.h
+  SessionController.cpp
+  SessionController.h)
 turmell_target_settings(turmell)
-target_link_libraries(turmell PRIVATE Turmell::ui Qt6::Widgets)
+target_link_libraries(turmell PRIVATE Turmell::ui Qt6::Widgets Qt6::Concurrent)

@@ -1,12 +1,26 @@
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDir>
+#include <QLibraryInfo>
+#include <QLocale>
+#include <QMessageBox>
 #include <QPixmap>
 #include <QScreen>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QTimer>
+#include <QTranslator>
 #include <cstdio>
+#include <memory>
 
+#include "SessionController.h"
 #include "turmell/Version.h"
+#include "turmell/device/DeviceProfile.h"
+#include "turmell/storage/DatabaseConfig.h"
+#include "turmell/ui/AppSettings.h"
 #include "turmell/ui/MainWindow.h"
+#include "turmell/ui/NoticeBar.h"
 
 namespace {
 
@@ -26,9 +40,28 @@ bool saveScreenshot(QWidget& window, const QString& path) {
   return true;
 }
 
+// Installs the application's and Qt's own translations for `language` ("en" needs none).
+void installTranslations(QApplication& app, const QString& language) {
+  if (language != QLatin1String("es")) return;
+  auto* ours = new QTranslator(&app);
+  if (ours->load(QStringLiteral(":/i18n/turmell_es.qm"))) {
+    QApplication::installTranslator(ours);
+  } else {
+    std::fprintf(stderr, "turmell: the Spanish translation is missing from this build\n");
+  }
+  auto* qt = new QTranslator(&app);
+  if (qt->load(QLocale(QStringLiteral("es")), QStringLiteral("qtbase"), QStringLiteral("_"),
+               QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
+    QApplication::installTranslator(qt);
+  }
+  QLocale::setDefault(QLocale(QLocale::Spanish, QLocale::Spain));
+}
+
 }  // namespace
 
 int main(int argc, char* argv[]) {
+  // Qt3D's OpenGL renderer: the RHI one renders captures upside down under Mesa.
+  if (qEnvironmentVariableIsEmpty("QT3D_RENDERER")) qputenv("QT3D_RENDERER", "opengl");
   QApplication app(argc, argv);
   QApplication::setApplicationName(QString::fromLatin1(turmell::kApplicationName));
   QApplication::setOrganizationName(QString::fromLatin1(turmell::kOrganizationName));
@@ -40,20 +73,120 @@ int main(int argc, char* argv[]) {
   parser.addVersionOption();
   const QCommandLineOption screenshot(
       QStringLiteral("screenshot"),
-      QStringLiteral("Save the whole window as a PNG once it is shown, then exit."),
+      QStringLiteral("Save the whole window as a PNG once it is shown (after --demo: once the "
+                     "demo has finished), then exit."),
       QStringLiteral("FILE"));
+  const QCommandLineOption demo(
+      QStringLiteral("demo"),
+      QStringLiteral("Run a scripted session on the simulated device (demo patient, neutral, "
+                     "flexion, inversion, analysis) and end on the Results view."));
+  const QCommandLineOption database(
+      QStringLiteral("database"),
+      QStringLiteral("The records database (an SQLite file, or postgresql:host=... ). Default: "
+                     "the settings' database, else the application data location; --demo "
+                     "without --database uses a temporary one."),
+      QStringLiteral("DB"));
+  const QCommandLineOption language(QStringLiteral("lang"),
+                                    QStringLiteral("User interface language: en or es."),
+                                    QStringLiteral("LANG"));
+  const QCommandLineOption view(
+      QStringLiteral("view"),
+      QStringLiteral("The workspace view to show at the end: live, capture, results or report."),
+      QStringLiteral("VIEW"));
   parser.addOption(screenshot);
+  parser.addOption(demo);
+  parser.addOption(database);
+  parser.addOption(language);
+  parser.addOption(view);
   parser.process(app);
 
-  turmell::ui::MainWindow window;
-  window.show();
+  QSettings store;
+  turmell::ui::AppSettings settings = turmell::ui::AppSettings::load(store);
+  if (parser.isSet(language)) settings.language = parser.value(language);
+  installTranslations(app, settings.language);
 
-  if (parser.isSet(screenshot)) {
-    const QString path = parser.value(screenshot);
+  // The device profile: the settings' file, else the built-in prototype.
+  turmell::device::DeviceProfile profile = turmell::device::defaultDeviceProfile();
+  QString profileProblem;
+  if (!settings.deviceProfilePath.isEmpty()) {
+    auto loaded = turmell::device::loadDeviceProfile(settings.deviceProfilePath);
+    if (auto* p = std::get_if<turmell::device::DeviceProfile>(&loaded)) {
+      profile = *p;
+    } else {
+      profileProblem = std::get<QString>(loaded);
+    }
+  }
+
+  // The records database.
+  QTemporaryDir demoDir;
+  QString dbText = parser.value(database);
+  if (dbText.isEmpty() && parser.isSet(demo)) {
+    dbText = demoDir.filePath(QStringLiteral("demo.sqlite"));
+  }
+  if (dbText.isEmpty()) dbText = settings.databasePath;
+  if (dbText.isEmpty()) dbText = turmell::storage::DatabaseConfig::defaultSqlitePath();
+  QString configError;
+  const auto config = turmell::storage::DatabaseConfig::fromString(dbText, &configError);
+  if (!config) {
+    std::fprintf(stderr, "turmell: %s\n", qPrintable(configError));
+    return 2;
+  }
+  if (config->backend == turmell::storage::Backend::Sqlite) {
+    QDir().mkpath(QFileInfo(config->sqlitePath).absolutePath());
+  }
+
+  turmell::ui::MainWindow window;
+  turmell::app::SessionController controller(window, settings, *config, profile);
+  QString dbMessage;
+  const bool recordsOk = controller.openRecords(&dbMessage);
+  window.show();
+  if (!recordsOk) {
+    window.notice()->showNotice(QCoreApplication::translate("main",
+                                                            "The records database could not be "
+                                                            "opened: %1")
+                                    .arg(dbMessage));
+  }
+  if (!profileProblem.isEmpty()) {
+    window.notice()->showNotice(
+        QCoreApplication::translate("main",
+                                    "The device profile could not be loaded (%1); "
+                                    "using the built-in prototype.")
+            .arg(profileProblem));
+  }
+
+  auto finalView = [&] {
+    const QString v = parser.value(view);
+    using View = turmell::ui::MainWindow::View;
+    if (v == QLatin1String("live")) window.showView(View::Live);
+    if (v == QLatin1String("capture")) window.showView(View::Capture);
+    if (v == QLatin1String("results")) window.showView(View::Results);
+    if (v == QLatin1String("report")) window.showView(View::Report);
+  };
+  auto takeScreenshotAndExit = [&](bool ok) {
+    finalView();
     // Give the window (and its 3D views) time to lay out and render a few frames.
-    QTimer::singleShot(1500, &window, [&window, path] {
-      QApplication::exit(saveScreenshot(window, path) ? 0 : 1);
+    QTimer::singleShot(1500, &window, [&window, &parser, &screenshot, ok] {
+      const bool saved = saveScreenshot(window, parser.value(screenshot));
+      QApplication::exit(saved && ok ? 0 : 1);
     });
+  };
+
+  if (parser.isSet(demo)) {
+    if (!recordsOk) return 1;
+    QObject::connect(&controller, &turmell::app::SessionController::demoFinished, &window,
+                     [&](bool ok) {
+                       if (!ok) std::fprintf(stderr, "turmell: the demo session failed\n");
+                       if (parser.isSet(screenshot)) {
+                         takeScreenshotAndExit(ok);
+                       } else {
+                         finalView();
+                       }
+                     });
+    QTimer::singleShot(300, &controller, &turmell::app::SessionController::runDemo);
+  } else if (parser.isSet(screenshot)) {
+    takeScreenshotAndExit(true);
+  } else {
+    finalView();
   }
   return app.exec();
 }

@@ -1,1 +1,26 @@
-turmell_add_test(ui_tests GUI SOURCES MainWindowSmokeTest.cpp LIBS Turmell::ui Qt6::Test)
+turmell_add_test(ui_tests GUI
+  SOURCES
+    MainWindowTest.cpp
+    StatusBannerTest.cpp
+    PatientPanelTest.cpp
+    CaptureViewTest.cpp
+    LivePlotsTest.cpp
+    PlatformViewTest.cpp
+    ResultsViewTest.cpp
+    DialogsTest.cpp
+  LIBS Turmell::ui Qt6::Test Qt6::Charts)
+
+# The 3D view really renders: under Xvfb with Qt3D's OpenGL renderer.
+turmell_add_test(ui_render_tests XVFB
+  SOURCES PlatformViewRenderTest.cpp
+  LIBS Turmell::ui Qt6::Test)
+
+# CI fails when the Spanish translation has unfinished or obsolete messages or is out of date
+# with the sources.
+add_test(NAME ui_translations_complete
+  COMMAND "${CMAKE_COMMAND}" -DLUPDATE=${TURMELL_LUPDATE}
+          -DTS=${PROJECT_SOURCE_DIR}/translations/turmell_es.ts
+          "-DSOURCE_DIRS=${PROJECT_SOURCE_DIR}/ui;${PROJECT_SOURCE_DIR}/app/gui"
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/ts-check -DMODE=check
+          -P "${PROJECT_SOURCE_DIR}/translations/CheckTranslations.cmake")
+set_tests_properties(ui_translations_complete PROPERTIES LABELS translations TIMEOUT 120)

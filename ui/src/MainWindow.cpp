@@ -1,20 +1,234 @@
 #include "turmell/ui/MainWindow.h"
 
-#include <QLabel>
+#include <QAction>
+#include <QApplication>
+#include <QDockWidget>
+#include <QMenuBar>
+#include <QMessageBox>
 #include <QStatusBar>
+#include <QStyle>
+#include <QTabWidget>
+#include <QToolBar>
+#include <QVBoxLayout>
 
 #include "turmell/Version.h"
+#include "turmell/ui/CaptureView.h"
+#include "turmell/ui/LiveView.h"
+#include "turmell/ui/NoticeBar.h"
+#include "turmell/ui/PatientPanel.h"
+#include "turmell/ui/ReportView.h"
+#include "turmell/ui/ResultsView.h"
+#include "turmell/ui/StatusBanner.h"
 
 namespace turmell::ui {
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName(QStringLiteral("MainWindow"));
   setWindowTitle(tr("Turmell %1").arg(QString::fromLatin1(kVersion)));
-  auto* placeholder = new QLabel(tr("Turmell-Meter — simulated device"), this);
-  placeholder->setAlignment(Qt::AlignCenter);
-  setCentralWidget(placeholder);
+
+  auto* central = new QWidget(this);
+  auto* layout = new QVBoxLayout(central);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  m_banner = new StatusBanner(central);
+  m_banner->setAutoFillBackground(true);
+  QPalette bannerPalette = m_banner->palette();
+  bannerPalette.setColor(QPalette::Window, QColor(0xe8, 0xec, 0xf0));
+  m_banner->setPalette(bannerPalette);
+  m_notice = new NoticeBar(central);
+  m_workspace = new QTabWidget(central);
+  m_workspace->setObjectName(QStringLiteral("workspace"));
+  m_workspace->setDocumentMode(true);
+  m_live = new LiveView(m_workspace);
+  m_capture = new CaptureView(m_workspace);
+  m_results = new ResultsView(m_workspace);
+  m_report = new ReportView(m_workspace);
+  m_workspace->addTab(m_live, tr("Live"));
+  m_workspace->addTab(m_capture, tr("Capture"));
+  m_workspace->addTab(m_results, tr("Results"));
+  m_workspace->addTab(m_report, tr("Report"));
+  layout->addWidget(m_banner);
+  layout->addWidget(m_notice);
+  layout->addWidget(m_workspace, 1);
+  setCentralWidget(central);
+
+  m_patients = new PatientPanel(this);
+  m_dock = new QDockWidget(tr("Patients and sessions"), this);
+  m_dock->setObjectName(QStringLiteral("patientsDock"));
+  m_dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  m_dock->setWidget(m_patients);
+  addDockWidget(Qt::LeftDockWidgetArea, m_dock);
+  resizeDocks({m_dock}, {300}, Qt::Horizontal);
+
+  createActions();
+  createMenus();
+  connect(m_patients, &PatientPanel::newPatientRequested, this, &MainWindow::newPatientRequested);
+  connect(m_patients, &PatientPanel::newSessionRequested, this, &MainWindow::newSessionRequested);
+
   statusBar()->showMessage(tr("Ready"));
   resize(1280, 800);
+  setContext({});
+  setLinkStatus({});
+}
+
+QAction* MainWindow::addAction(Action id, const QString& text, const QKeySequence& shortcut,
+                               const QString& tip) {
+  auto* a = new QAction(text, this);
+  a->setShortcut(shortcut);
+  if (!tip.isEmpty()) {
+    a->setStatusTip(tip);
+    a->setToolTip(QStringLiteral("%1 (%2)").arg(tip, shortcut.toString(QKeySequence::NativeText)));
+  }
+  m_actions[id] = a;
+  return a;
+}
+
+void MainWindow::createActions() {
+  QStyle* s = style();
+  addAction(Action::NewPatient, tr("New &patient…"), QKeySequence(tr("Ctrl+N")),
+            tr("Add a patient"));
+  addAction(Action::NewSession, tr("New &session…"), QKeySequence(tr("Ctrl+Shift+N")),
+            tr("Start a session for the selected patient"));
+  addAction(Action::Settings, tr("&Settings…"), QKeySequence(tr("Ctrl+,")),
+            tr("Language, thresholds, device profile, database"));
+  addAction(Action::Quit, tr("&Quit"), QKeySequence::Quit);
+  addAction(Action::Connect, tr("&Connect…"), QKeySequence(tr("Ctrl+K")),
+            tr("Connect the device, the simulated device or a replay"))
+      ->setIcon(s->standardIcon(QStyle::SP_DriveNetIcon));
+  addAction(Action::Disconnect, tr("&Disconnect"), QKeySequence(tr("Ctrl+Shift+K")),
+            tr("Close the device link"))
+      ->setIcon(s->standardIcon(QStyle::SP_BrowserStop));
+  addAction(Action::Calibrate, tr("Ca&librate…"), QKeySequence(tr("Ctrl+L")),
+            tr("Calibrate the wire sensors and IMUs"))
+      ->setIcon(s->standardIcon(QStyle::SP_FileDialogDetailedView));
+  addAction(Action::Register, tr("&Register malleoli…"), QKeySequence(tr("Ctrl+G")),
+            tr("Mark the medial and lateral malleoli"))
+      ->setIcon(s->standardIcon(QStyle::SP_DialogApplyButton));
+  addAction(Action::Capture, tr("&Capture trials"), QKeySequence(tr("Ctrl+R")),
+            tr("Guided capture of neutral, flexion and inversion trials"))
+      ->setIcon(s->standardIcon(QStyle::SP_MediaPlay));
+  addAction(Action::Analyse, tr("&Analyse"), QKeySequence(tr("F5")),
+            tr("Estimate the TC and ST axes and the range of motion"))
+      ->setIcon(s->standardIcon(QStyle::SP_BrowserReload));
+  addAction(Action::Report, tr("Re&port"), QKeySequence(tr("Ctrl+P")),
+            tr("Preview and export the session report"))
+      ->setIcon(s->standardIcon(QStyle::SP_FileIcon));
+  addAction(Action::ShowLive, tr("&Live"), QKeySequence(tr("Ctrl+1")));
+  addAction(Action::ShowCapture, tr("&Capture"), QKeySequence(tr("Ctrl+2")));
+  addAction(Action::ShowResults, tr("&Results"), QKeySequence(tr("Ctrl+3")));
+  addAction(Action::ShowReport, tr("Re&port"), QKeySequence(tr("Ctrl+4")));
+  addAction(Action::About, tr("&About Turmell"), QKeySequence());
+
+  connect(action(Action::NewPatient), &QAction::triggered, this, &MainWindow::newPatientRequested);
+  connect(action(Action::NewSession), &QAction::triggered, this, &MainWindow::newSessionRequested);
+  connect(action(Action::Settings), &QAction::triggered, this, &MainWindow::settingsRequested);
+  connect(action(Action::Quit), &QAction::triggered, this, &QWidget::close);
+  connect(action(Action::Connect), &QAction::triggered, this, &MainWindow::connectRequested);
+  connect(action(Action::Disconnect), &QAction::triggered, this, &MainWindow::disconnectRequested);
+  connect(action(Action::Calibrate), &QAction::triggered, this, &MainWindow::calibrateRequested);
+  connect(action(Action::Register), &QAction::triggered, this, &MainWindow::registerRequested);
+  connect(action(Action::Capture), &QAction::triggered, this, [this] {
+    showView(View::Capture);
+    emit captureRequested();
+  });
+  connect(action(Action::Analyse), &QAction::triggered, this, [this] {
+    showView(View::Results);
+    emit analyseRequested();
+  });
+  connect(action(Action::Report), &QAction::triggered, this, [this] {
+    showView(View::Report);
+    emit reportRequested();
+  });
+  connect(action(Action::ShowLive), &QAction::triggered, this, [this] { showView(View::Live); });
+  connect(action(Action::ShowCapture), &QAction::triggered, this,
+          [this] { showView(View::Capture); });
+  connect(action(Action::ShowResults), &QAction::triggered, this,
+          [this] { showView(View::Results); });
+  connect(action(Action::ShowReport), &QAction::triggered, this,
+          [this] { showView(View::Report); });
+  connect(action(Action::About), &QAction::triggered, this, &MainWindow::showAbout);
+}
+
+void MainWindow::createMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(action(Action::NewPatient));
+  file->addAction(action(Action::NewSession));
+  file->addSeparator();
+  file->addAction(action(Action::Settings));
+  file->addSeparator();
+  file->addAction(action(Action::Quit));
+
+  QMenu* device = menuBar()->addMenu(tr("&Device"));
+  device->addAction(action(Action::Connect));
+  device->addAction(action(Action::Disconnect));
+  device->addSeparator();
+  device->addAction(action(Action::Calibrate));
+  device->addAction(action(Action::Register));
+
+  QMenu* session = menuBar()->addMenu(tr("&Session"));
+  session->addAction(action(Action::Capture));
+  session->addAction(action(Action::Analyse));
+  session->addAction(action(Action::Report));
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(action(Action::ShowLive));
+  view->addAction(action(Action::ShowCapture));
+  view->addAction(action(Action::ShowResults));
+  view->addAction(action(Action::ShowReport));
+  view->addSeparator();
+  view->addAction(m_dock->toggleViewAction());
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(action(Action::About));
+
+  QToolBar* bar = addToolBar(tr("Main"));
+  bar->setObjectName(QStringLiteral("mainToolBar"));
+  bar->setMovable(false);
+  bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  for (Action a : {Action::Connect, Action::Disconnect}) bar->addAction(action(a));
+  bar->addSeparator();
+  for (Action a : {Action::Calibrate, Action::Register}) bar->addAction(action(a));
+  bar->addSeparator();
+  for (Action a : {Action::Capture, Action::Analyse, Action::Report}) bar->addAction(action(a));
+}
+
+void MainWindow::showView(View view) { m_workspace->setCurrentIndex(static_cast<int>(view)); }
+
+MainWindow::View MainWindow::currentView() const {
+  return static_cast<View>(m_workspace->currentIndex());
+}
+
+void MainWindow::setContext(const SessionContext& context) {
+  m_context = context;
+  m_banner->setContext(context);
+  updateActions();
+}
+
+void MainWindow::setLinkStatus(const LinkStatus& status) {
+  m_link = status;
+  m_banner->setLinkStatus(status);
+  updateActions();
+}
+
+void MainWindow::updateActions() {
+  const bool linked = m_link.kind != LinkKind::Disconnected;
+  const bool patient = !m_context.patientName.isEmpty();
+  const bool sided = patient && m_context.side != Side::Unknown;
+  action(Action::Disconnect)->setEnabled(linked || m_link.reconnecting);
+  action(Action::Calibrate)->setEnabled(linked);
+  action(Action::Register)->setEnabled(linked && sided);
+  action(Action::Capture)->setEnabled(linked && sided);
+  action(Action::NewSession)->setEnabled(patient);
+  action(Action::Analyse)->setEnabled(sided);
+  action(Action::Report)->setEnabled(sided);
+}
+
+void MainWindow::showAbout() {
+  QMessageBox::about(
+      this, tr("About Turmell"),
+      tr("<p><b>Turmell %1</b></p><p>Measures the talocrural and subtalar axes of the ankle "
+         "and its range of motion with the Turmell-Meter.</p>")
+          .arg(QString::fromLatin1(kVersion)));
 }
 
 }  // namespace turmell::ui

@@ -1,16 +1,107 @@
 #pragma once
 
 #include <QMainWindow>
+#include <map>
+
+#include "turmell/ui/ViewState.h"
+
+QT_BEGIN_NAMESPACE
+class QAction;
+class QTabWidget;
+class QDockWidget;
+QT_END_NAMESPACE
 
 namespace turmell::ui {
 
-// The application's main window. It shows what the core computes and owns no logic of its own;
-// app/ hands it the objects it works with.
+class StatusBanner;
+class NoticeBar;
+class PatientPanel;
+class LiveView;
+class CaptureView;
+class ResultsView;
+class ReportView;
+
+// The application's main window: the patients/sessions panel on the side, the session
+// workspace (Live, Capture, Results, Report), the toolbar and menus, and the always-visible
+// banner with patient, side, link and calibration. It shows what the core computes and owns no
+// logic of its own; app/ connects its signals to the core objects.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
+  enum class View { Live = 0, Capture = 1, Results = 2, Report = 3 };
+  enum class Action {
+    NewPatient,
+    NewSession,
+    Settings,
+    Quit,
+    Connect,
+    Disconnect,
+    Calibrate,
+    Register,
+    Capture,
+    Analyse,
+    Report,
+    ShowLive,
+    ShowCapture,
+    ShowResults,
+    ShowReport,
+    About
+  };
+
   explicit MainWindow(QWidget* parent = nullptr);
+
+  QAction* action(Action a) const { return m_actions.at(a); }
+  void showView(View view);
+  View currentView() const;
+
+  // Forwarded to the banner; also decide which actions make sense now.
+  void setContext(const SessionContext& context);
+  void setLinkStatus(const LinkStatus& status);
+  const SessionContext& context() const { return m_context; }
+  const LinkStatus& linkStatus() const { return m_link; }
+
+  StatusBanner* banner() const { return m_banner; }
+  NoticeBar* notice() const { return m_notice; }
+  PatientPanel* patientPanel() const { return m_patients; }
+  LiveView* liveView() const { return m_live; }
+  CaptureView* captureView() const { return m_capture; }
+  ResultsView* resultsView() const { return m_results; }
+  ReportView* reportView() const { return m_report; }
+  QTabWidget* workspace() const { return m_workspace; }
+
+ signals:
+  void newPatientRequested();
+  void newSessionRequested();
+  void settingsRequested();
+  void connectRequested();
+  void disconnectRequested();
+  void calibrateRequested();
+  void registerRequested();
+  void captureRequested();
+  void analyseRequested();
+  void reportRequested();
+
+ private:
+  QAction* addAction(Action id, const QString& text, const QKeySequence& shortcut,
+                     const QString& tip = {});
+  void createActions();
+  void createMenus();
+  void updateActions();
+  void showAbout();
+
+  std::map<Action, QAction*> m_actions;
+  SessionContext m_context;
+  LinkStatus m_link;
+  StatusBanner* m_banner = nullptr;
+  NoticeBar* m_notice = nullptr;
+  PatientPanel* m_patients = nullptr;
+  QDockWidget* m_dock = nullptr;
+  QTabWidget* m_workspace = nullptr;
+  LiveView* m_live = nullptr;
+  CaptureView* m_capture = nullptr;
+  ResultsView* m_results = nullptr;
+  ReportView* m_report = nullptr;
 };
 
 }  // namespace turmell::ui

@@ -1,0 +1,413 @@
+#include "LinkWorker.h"
+
+#include <QDateTime>
+#include <algorithm>
+#include <cmath>
+
+#include "turmell/acquisition/ReplayTransport.h"
+#include "turmell/acquisition/SerialTransport.h"
+#include "turmell/acquisition/SimulatedTransport.h"
+#include "turmell/analysis/AxisFit.h"
+#include "turmell/analysis/TwoAxisModel.h"
+#include "turmell/geometry/Units.h"
+
+namespace turmell::app {
+
+namespace {
+
+constexpr double kStandardGravity = 9.80665;
+constexpr double kHighResidual_mm = 2.0;  // a wire whose length the pose misses by more
+constexpr int kTrailSamples = 400;        // 2 s at 200 Hz
+constexpr int kTrailStep = 4;
+
+acquisition::TrialKind scriptFor(ui::TrialKind kind) {
+  switch (kind) {
+    case ui::TrialKind::Flexion:
+      return acquisition::TrialKind::Flexion;
+    case ui::TrialKind::Inversion:
+      return acquisition::TrialKind::Inversion;
+    case ui::TrialKind::Neutral:
+      break;
+  }
+  return acquisition::TrialKind::Neutral;
+}
+
+analysis::Trial analysisTrial(ui::TrialKind kind) {
+  switch (kind) {
+    case ui::TrialKind::Flexion:
+      return analysis::Trial::Flexion;
+    case ui::TrialKind::Inversion:
+      return analysis::Trial::Inversion;
+    case ui::TrialKind::Neutral:
+      break;
+  }
+  return analysis::Trial::Neutral;
+}
+
+}  // namespace
+
+LinkWorker::LinkWorker(device::DeviceProfile profile, acquisition::JerkTriggerOptions trigger)
+    : m_profile(std::move(profile)), m_triggerOptions(trigger), m_publish(this) {
+  // m_publish is a child, so it moves to the link thread with the worker.
+  // The parts of the 3D view that never move: module centres and wire exits.
+  std::array<Eigen::Vector3d, 3> sums{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                      Eigen::Vector3d::Zero()};
+  std::array<int, 3> counts{0, 0, 0};
+  double radius = 0.0;
+  for (const device::Sensor& s : m_profile.sensors) {
+    const int m = std::clamp(s.module - 'A', 0, 2);
+    sums[std::size_t(m)] += s.anchor_base_mm;
+    ++counts[std::size_t(m)];
+    radius = std::max(radius, s.anchor_base_mm.head<2>().norm());
+    ui::WireState w;
+    w.id = s.id;
+    w.exit_base_mm = s.anchor_base_mm;
+    w.end_base_mm = s.anchor_base_mm;
+    m_view.wires.push_back(w);
+  }
+  for (int m = 0; m < 3; ++m) {
+    if (counts[std::size_t(m)] > 0) {
+      m_view.moduleCentres_base_mm[std::size_t(m)] = sums[std::size_t(m)] / counts[std::size_t(m)];
+    }
+  }
+  m_view.baseRadius_mm = radius + 50.0;
+  m_publish.setInterval(kPublishInterval_ms);
+  connect(&m_publish, &QTimer::timeout, this, &LinkWorker::publish);
+}
+
+LinkWorker::~LinkWorker() { close(); }
+
+void LinkWorker::attach(acquisition::Transport* transport, ui::LinkKind kind) {
+  m_link = std::make_unique<acquisition::DeviceLink>(m_profile, acquisition::PipelineOptions{},
+                                                     m_triggerOptions);
+  m_transport.reset(transport);
+  m_kind = kind;
+  m_lost = false;
+  m_bootId = -1;
+  connect(m_link.get(), &acquisition::DeviceLink::sampleReady, this, &LinkWorker::onSample);
+  connect(m_link.get(), &acquisition::DeviceLink::trialStarted, this, [this](quint64) {
+    if (m_armed && *m_armed != ui::TrialKind::Neutral && !m_collecting) {
+      startCollecting(m_lastTime_s);
+    }
+  });
+  connect(m_link.get(), &acquisition::DeviceLink::trialEnded, this,
+          [this](const acquisition::TrialWindow& w) {
+            if (m_collecting && m_armed && *m_armed != ui::TrialKind::Neutral) {
+              finishCollecting(w.end_us);
+            }
+          });
+  connect(transport, &acquisition::Transport::stateChanged, this, &LinkWorker::onState);
+  connect(transport, &acquisition::Transport::errorOccurred, this,
+          [this](const QString& message) { emit linkProblem(message, false); });
+  m_link->setTransport(transport);
+  transport->open();
+  m_link->startStreaming();
+  m_rateClock.start();
+  m_rateSamples = 0;
+  m_publish.start();
+}
+
+void LinkWorker::openSimulated(bool fast) {
+  close();
+  m_fastSimulation = fast;
+  restartSimulation(ui::TrialKind::Neutral);
+}
+
+void LinkWorker::restartSimulation(ui::TrialKind kind) {
+  acquisition::SimulatorOptions device;
+  device.profile = m_profile;
+  device.trial = scriptFor(kind);
+  device.scriptSeconds = kind == ui::TrialKind::Neutral ? 4.0 : 8.0;
+  device.seed = 7 + static_cast<std::uint64_t>(kind);
+  acquisition::SimulatedTransportOptions options;
+  options.realTime = !m_fastSimulation;
+  options.fastStep_ms = 25.0;
+  const bool keepArm = m_armed.has_value();
+  const auto armed = m_armed;
+  if (m_link) {
+    m_link->setTransport(nullptr);
+  }
+  m_transport.reset();
+  attach(new acquisition::SimulatedTransport(device, options), ui::LinkKind::Simulated);
+  if (keepArm) m_armed = armed;
+}
+
+void LinkWorker::openSerial(const QString& port, int baud) {
+  close();
+  acquisition::SerialOptions options;
+  options.portPath = port;
+  options.baud = baud;
+  attach(new acquisition::SerialTransport(options), ui::LinkKind::Device);
+}
+
+void LinkWorker::openReplay(const QString& path) {
+  close();
+  acquisition::ReplayOptions options;
+  options.realTime = true;
+  attach(new acquisition::ReplayTransport(path, options), ui::LinkKind::Replay);
+}
+
+void LinkWorker::close() {
+  m_publish.stop();
+  if (m_collecting) finishCollecting(std::nullopt);
+  if (m_link) m_link->setTransport(nullptr);
+  if (m_transport) m_transport->close();
+  m_transport.reset();
+  m_link.reset();
+  m_kind = ui::LinkKind::Disconnected;
+  LiveBatch b;
+  b.view = m_view;
+  emit batch(b);
+}
+
+void LinkWorker::arm(ui::TrialKind kind, qint64 trialId, storage::CaptureWriter* writer) {
+  m_armed = kind;
+  m_trialId = trialId;
+  m_writer = writer;
+  m_collecting = false;
+  m_poses.clear();
+  m_poseTimes_us.clear();
+  m_residuals.clear();
+  m_armedAt_s = -1.0;
+  if (m_kind == ui::LinkKind::Simulated) restartSimulation(kind);
+}
+
+void LinkWorker::disarm() {
+  m_armed.reset();
+  m_collecting = false;
+  m_writer = nullptr;
+}
+
+void LinkWorker::manualStart() {
+  if (m_armed && !m_collecting) startCollecting(m_lastTime_s);
+}
+
+void LinkWorker::manualStop() {
+  if (m_collecting) finishCollecting(std::nullopt);
+}
+
+void LinkWorker::setOverlay(std::optional<Eigen::Vector3d> mmp, std::optional<Eigen::Vector3d> mlp,
+                            std::optional<ui::AxisLine> tc, std::optional<ui::AxisLine> st) {
+  m_view.mmp_base_mm = mmp;
+  m_view.mlp_base_mm = mlp;
+  m_view.tcAxis = tc;
+  m_view.stAxis = st;
+  LiveBatch b;
+  b.view = m_view;
+  b.link.kind = m_kind;
+  emit batch(b);
+}
+
+void LinkWorker::onState(acquisition::TransportState state) {
+  using acquisition::TransportState;
+  if (state == TransportState::Reconnecting && !m_lost) {
+    m_lost = true;
+    if (m_collecting) finishCollecting(std::nullopt);
+    emit linkProblem(tr("The device link was lost; reconnecting automatically…"), true);
+  } else if (state == TransportState::Connected && m_lost) {
+    m_lost = false;
+    emit linkRestored();
+  } else if (state == TransportState::Failed) {
+    emit linkProblem(tr("The device link failed: %1").arg(m_transport->description()), true);
+  } else if (state == TransportState::Finished) {
+    m_link->finish();
+    emit linkProblem(tr("The replay reached its end."), false);
+  }
+}
+
+void LinkWorker::onSample(const acquisition::Sample& s) {
+  // One time axis across reboots (the device clock restarts at each boot).
+  const double device_s = static_cast<double>(s.deviceTime_us) * 1e-6;
+  if (m_bootId != s.bootId) {
+    m_timeBase_s = m_bootId < 0 && m_lastTime_s == 0.0 ? -device_s : m_lastTime_s + 0.05 - device_s;
+    m_bootId = s.bootId;
+  }
+  const double t = m_timeBase_s + device_s;
+  m_lastTime_s = t;
+  ++m_rateSamples;
+
+  ui::LiveSample live;
+  live.time_s = t;
+  for (int i = 0; i < device::kSensorCount; ++i)
+    live.lengths_mm[std::size_t(i)] = s.lengths_mm[std::size_t(i)];
+  live.relativeAcceleration = s.relativeAccel_g().norm();
+  live.jerk = m_link ? m_link->trigger().jerk_gps() : 0.0;
+  m_pending.append(live);
+
+  // The 3D view: the latest pose, its per-wire warnings and the trails.
+  std::array<double, device::kSensorCount> residual{};
+  if (s.poseOk) {
+    const device::WireLengths modelled = m_profile.lengthsFor(s.vertices_base);
+    for (int i = 0; i < device::kSensorCount; ++i) {
+      residual[std::size_t(i)] = modelled[std::size_t(i)] - s.lengths_mm[std::size_t(i)];
+    }
+    const auto& v = s.vertices_base;
+    m_view.platform_base_mm = std::array<Eigen::Vector3d, 4>{v.A, v.B, v.C, v.PM};
+    if (s.frameNumber % kTrailStep == 0) {
+      m_trail.push_back({v.A, v.B, v.C, v.PM});
+      while (m_trail.size() > kTrailSamples / kTrailStep) m_trail.pop_front();
+    }
+  }
+  for (int i = 0; i < device::kSensorCount && i < m_view.wires.size(); ++i) {
+    const device::Sensor& sensor = m_profile.sensors[std::size_t(i)];
+    ui::WireState& w = m_view.wires[std::size_t(i)];
+    const double l = s.lengths_mm[std::size_t(i)];
+    w.outOfRange = l < sensor.minLength_mm || l > sensor.maxLength_mm;
+    w.highResidual = s.poseOk && std::abs(residual[std::size_t(i)]) > kHighResidual_mm;
+    if (s.poseOk) w.end_base_mm = device::vertexOf(s.vertices_base, sensor.vertex);
+  }
+
+  // The trial being captured.
+  if (m_armed && m_armedAt_s < 0.0) m_armedAt_s = t;
+  if (m_armed && *m_armed == ui::TrialKind::Neutral && !m_collecting && t - m_armedAt_s > 0.5) {
+    startCollecting(t);  // a neutral trial is a stretch of rest, not a movement
+  }
+  if (m_collecting) {
+    if (s.poseOk) {
+      m_poses.push_back(analysis::makePose(analysisTrial(*m_armed), s.vertices_base.A,
+                                           s.vertices_base.B, s.vertices_base.C));
+      m_poseTimes_us.push_back(s.deviceTime_us);
+      double sum = 0.0;
+      for (double r : residual) sum += r * r;
+      m_residuals.push_back(std::sqrt(sum / device::kSensorCount));
+    }
+    if (m_writer) {
+      storage::RawSample raw;
+      raw.deviceSequence = static_cast<qint64>(s.frameNumber);
+      raw.deviceTime_us = static_cast<qint64>(s.deviceTime_us);
+      raw.hostTime_ms = s.hostTime_us / 1000;
+      for (int i = 0; i < device::kSensorCount; ++i)
+        raw.counts[std::size_t(i)] = s.rawCounts[std::size_t(i)];
+      raw.imu1Accel_mps2 = s.accel_g[0] * kStandardGravity;
+      raw.imu2Accel_mps2 = s.accel_g[1] * kStandardGravity;
+      raw.imu1Gyro_dps = s.gyro_dps[0];
+      raw.imu2Gyro_dps = s.gyro_dps[1];
+      m_writer->push(raw);
+      storage::PoseRecord pose;
+      pose.deviceSequence = raw.deviceSequence;
+      pose.hostTime_ms = raw.hostTime_ms;
+      pose.A_mm = s.vertices_base.A;
+      pose.B_mm = s.vertices_base.B;
+      pose.C_mm = s.vertices_base.C;
+      pose.status = s.poseOk ? storage::PoseStatus::Ok : storage::PoseStatus::NoSolution;
+      pose.rms_mm = s.poseOk ? std::optional<double>(m_residuals.back()) : std::nullopt;
+      m_writer->push(pose);
+    }
+    if (*m_armed == ui::TrialKind::Neutral && t - m_collectStart_s >= kNeutralSeconds) {
+      finishCollecting(std::nullopt);
+    }
+  }
+}
+
+void LinkWorker::startCollecting(double time_s) {
+  m_collecting = true;
+  m_collectStart_s = time_s;
+  emit trialStarted(time_s);
+}
+
+void LinkWorker::finishCollecting(std::optional<std::uint64_t> end_us) {
+  m_collecting = false;
+  if (end_us) {
+    // The trigger confirms the end after its hold time: drop the rest after the movement.
+    while (!m_poseTimes_us.empty() && m_poseTimes_us.back() > *end_us) {
+      m_poseTimes_us.pop_back();
+      m_poses.pop_back();
+      m_residuals.pop_back();
+    }
+  }
+  emit trialEnded(m_lastTime_s);
+  CapturedTrial trial;
+  trial.kind = m_armed.value_or(ui::TrialKind::Neutral);
+  trial.trialId = m_trialId;
+  trial.poses = m_poses;
+  trial.quality = judge(m_poses, m_residuals);
+  if (trial.kind == ui::TrialKind::Neutral && !m_poses.empty()) {
+    kinematics::PlatformPoints mean;
+    for (const auto& p : m_poses) {
+      mean.A += p.points.A;
+      mean.B += p.points.B;
+      mean.C += p.points.C;
+    }
+    const double n = static_cast<double>(m_poses.size());
+    mean.A /= n;
+    mean.B /= n;
+    mean.C /= n;
+    mean.PM = (mean.A + mean.B + mean.C) / 3.0;
+    m_neutral = mean;
+  }
+  m_armed.reset();
+  m_writer = nullptr;
+  emit trialCaptured(trial);
+}
+
+ui::TrialQuality LinkWorker::judge(const std::vector<analysis::LabelledPose>& poses,
+                                   const std::vector<double>& residuals) const {
+  ui::TrialQuality q;
+  q.kind = m_armed.value_or(ui::TrialKind::Neutral);
+  q.samples = static_cast<int>(poses.size());
+  q.minSamples = analysis::minimumSamples(analysisTrial(q.kind));
+  double sum = 0.0;
+  for (double r : residuals) sum += r * r;
+  q.residual_mm = residuals.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(residuals.size()));
+  if (!m_neutral || poses.empty()) return q;
+
+  // Rotation of the platform from the neutral pose, per sample, as a rotation vector (degrees).
+  std::vector<Eigen::Vector3d> rotations;
+  rotations.reserve(poses.size());
+  for (const auto& p : poses) {
+    const Eigen::Isometry3d T = analysis::registerPoints(*m_neutral, p.points);
+    const Eigen::AngleAxisd aa(T.rotation());
+    rotations.push_back(aa.axis() * geometry::radToDeg(aa.angle()));
+  }
+  // The trial's main rotation direction: that of the largest rotation.
+  const auto largest =
+      std::max_element(rotations.begin(), rotations.end(),
+                       [](const auto& a, const auto& b) { return a.norm() < b.norm(); });
+  if (q.kind == ui::TrialKind::Neutral) {
+    q.rangeCovered_deg = largest->norm();
+    q.otherJointMoved_deg = largest->norm();
+    q.minRange_deg = 0.0;
+    return q;
+  }
+  if (largest->norm() < 1e-6) return q;
+  const Eigen::Vector3d u = largest->normalized();
+  double lo = 0.0, hi = 0.0, off = 0.0;
+  for (const auto& r : rotations) {
+    const double along = r.dot(u);
+    lo = std::min(lo, along);
+    hi = std::max(hi, along);
+    off = std::max(off, (r - along * u).norm());
+  }
+  q.rangeCovered_deg = hi - lo;
+  q.otherJointMoved_deg = off;
+  return q;
+}
+
+void LinkWorker::publish() {
+  const qint64 elapsed = m_rateClock.elapsed();
+  if (elapsed >= 1000) {
+    m_rate_hz = 1000.0 * static_cast<double>(m_rateSamples) / static_cast<double>(elapsed);
+    m_rateSamples = 0;
+    m_rateClock.restart();
+  }
+  LiveBatch b;
+  b.samples = std::move(m_pending);
+  m_pending.clear();
+  for (int k = 0; k < 4; ++k) {
+    auto& trail = m_view.trails_base_mm[std::size_t(k)];
+    trail.clear();
+    for (const auto& p : m_trail) trail.push_back(p[std::size_t(k)]);
+  }
+  b.view = m_view;
+  b.link.kind = m_lost ? ui::LinkKind::Disconnected : m_kind;
+  b.link.reconnecting = m_lost;
+  b.link.frameRate_hz = m_rate_hz;
+  b.link.description = m_transport ? m_transport->description() : QString();
+  if (m_link) b.link.droppedFrames = static_cast<qint64>(m_link->counters().decoder.framesMissing);
+  emit batch(b);
+  if (m_collecting) {
+    emit trialRecording(static_cast<int>(m_poses.size()), m_lastTime_s - m_collectStart_s);
+  }
+}
+
+}  // namespace turmell::app

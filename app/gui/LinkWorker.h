@@ -1,0 +1,123 @@
+#pragma once
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QTimer>
+#include <QVector>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "turmell/acquisition/DeviceLink.h"
+#include "turmell/acquisition/Transport.h"
+#include "turmell/analysis/Poses.h"
+#include "turmell/device/DeviceProfile.h"
+#include "turmell/storage/CaptureWriter.h"
+#include "turmell/ui/ViewState.h"
+
+// The device side of the application, on a thread of its own: a transport (serial, simulated or
+// replay) feeds the core's DeviceLink (pipeline + jerk trigger); this worker collects the trial
+// being captured, hands its samples to the records' CaptureWriter as they arrive, and sends the
+// GUI what it shows in batches (at most kPublishInterval_ms apart), so the GUI thread never sees
+// the 200 Hz stream.
+namespace turmell::app {
+
+struct CapturedTrial {
+  ui::TrialKind kind = ui::TrialKind::Neutral;
+  qint64 trialId = 0;
+  std::vector<analysis::LabelledPose> poses;
+  ui::TrialQuality quality;
+};
+
+struct LiveBatch {
+  QVector<ui::LiveSample> samples;
+  ui::PlatformViewState view;
+  ui::LinkStatus link;
+};
+
+class LinkWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  static constexpr int kPublishInterval_ms = 33;
+  static constexpr double kNeutralSeconds = 2.0;  // a neutral trial: this long at rest
+
+  LinkWorker(device::DeviceProfile profile, acquisition::JerkTriggerOptions trigger);
+  ~LinkWorker() override;
+
+ public slots:
+  // fast: the simulation runs as fast as the event loop allows (the demo), else in real time.
+  void openSimulated(bool fast);
+  void openSerial(const QString& port, int baud);
+  void openReplay(const QString& path);
+  void close();
+  // Starts collecting a trial of `kind`; samples go to `writer` (thread-safe; may be null). The
+  // simulated device then performs that movement.
+  void arm(ui::TrialKind kind, qint64 trialId, storage::CaptureWriter* writer);
+  void disarm();
+  void manualStart();
+  void manualStop();
+  // The registration markers and estimated axes drawn in the 3D view.
+  void setOverlay(std::optional<Eigen::Vector3d> mmp, std::optional<Eigen::Vector3d> mlp,
+                  std::optional<ui::AxisLine> tc, std::optional<ui::AxisLine> st);
+
+ signals:
+  void batch(const turmell::app::LiveBatch& batch);
+  void trialStarted(double time_s);
+  void trialRecording(int samples, double seconds);
+  void trialEnded(double time_s);
+  void trialCaptured(const turmell::app::CapturedTrial& trial);
+  // One line for the notice bar; `lost` when the link went away (it recovers by itself).
+  void linkProblem(const QString& message, bool lost);
+  void linkRestored();
+
+ private:
+  void attach(acquisition::Transport* transport, ui::LinkKind kind);
+  void onSample(const acquisition::Sample& sample);
+  void onState(acquisition::TransportState state);
+  void startCollecting(double time_s);
+  void finishCollecting(std::optional<std::uint64_t> end_us);
+  void publish();
+  void restartSimulation(ui::TrialKind kind);
+  ui::TrialQuality judge(const std::vector<analysis::LabelledPose>& poses,
+                         const std::vector<double>& residuals) const;
+
+  device::DeviceProfile m_profile;
+  acquisition::JerkTriggerOptions m_triggerOptions;
+  std::unique_ptr<acquisition::DeviceLink> m_link;
+  std::unique_ptr<acquisition::Transport> m_transport;
+  ui::LinkKind m_kind = ui::LinkKind::Disconnected;
+  bool m_fastSimulation = false;
+  QTimer m_publish;
+  QElapsedTimer m_rateClock;
+  qint64 m_rateSamples = 0;
+  double m_rate_hz = 0.0;
+  bool m_lost = false;
+
+  // Time axis across reboots, seconds.
+  double m_timeBase_s = 0.0;
+  double m_lastTime_s = 0.0;
+  int m_bootId = -1;
+
+  QVector<ui::LiveSample> m_pending;
+  ui::PlatformViewState m_view;
+  std::deque<std::array<Eigen::Vector3d, 4>> m_trail;
+
+  // The trial being captured.
+  std::optional<ui::TrialKind> m_armed;
+  qint64 m_trialId = 0;
+  storage::CaptureWriter* m_writer = nullptr;
+  bool m_collecting = false;
+  double m_collectStart_s = 0.0;
+  double m_armedAt_s = -1.0;
+  std::vector<analysis::LabelledPose> m_poses;
+  std::vector<std::uint64_t> m_poseTimes_us;
+  std::vector<double> m_residuals;
+  std::optional<kinematics::PlatformPoints> m_neutral;  // mean of the last neutral trial
+};
+
+}  // namespace turmell::app
+
+Q_DECLARE_METATYPE(turmell::app::LiveBatch)
+Q_DECLARE_METATYPE(turmell::app::CapturedTrial)

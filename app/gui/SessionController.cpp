@@ -1,0 +1,706 @@
+#include "SessionController.h"
+
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QFutureWatcher>
+#include <QInputDialog>
+#include <QLocale>
+#include <QMessageBox>
+#include <QSettings>
+#include <QTableView>
+#include <QTimer>
+#include <QtConcurrent>
+#include <cmath>
+
+#include "turmell/Version.h"
+#include "turmell/acquisition/SerialTransport.h"
+#include "turmell/analysis/Manifold.h"
+#include "turmell/ui/CaptureView.h"
+#include "turmell/ui/LivePlots.h"
+#include "turmell/ui/LiveView.h"
+#include "turmell/ui/ManifoldChart.h"
+#include "turmell/ui/ManifoldSurfaceView.h"
+#include "turmell/ui/NoticeBar.h"
+#include "turmell/ui/PatientPanel.h"
+#include "turmell/ui/PlatformView.h"
+#include "turmell/ui/ReportView.h"
+#include "turmell/ui/ResultsView.h"
+#include "turmell/ui/SettingsDialog.h"
+#include "turmell/ui/StatusBanner.h"
+
+namespace turmell::app {
+
+namespace {
+
+constexpr int kIdRole = Qt::UserRole + 1;
+
+storage::TrialKind storedKind(ui::TrialKind kind) {
+  switch (kind) {
+    case ui::TrialKind::Flexion:
+      return storage::TrialKind::Flexion;
+    case ui::TrialKind::Inversion:
+      return storage::TrialKind::Inversion;
+    case ui::TrialKind::Neutral:
+      break;
+  }
+  return storage::TrialKind::Neutral;
+}
+
+ui::Side uiSide(storage::Side side) {
+  return side == storage::Side::Left ? ui::Side::Left : ui::Side::Right;
+}
+
+std::optional<double> finite(double v) {
+  return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+}
+
+ui::AxisResult toUi(const analysis::AxisEstimate& a) {
+  ui::AxisResult r;
+  r.direction = a.line.direction;
+  r.sagittalPoint_mm = a.line.point_mm;
+  r.plucker = a.plucker.asVector();
+  r.directionCi95_deg = std::isfinite(a.directionCi95_deg) ? a.directionCi95_deg : 0.0;
+  r.pointCi95_mm = std::isfinite(a.pointCi95_mm) ? a.pointCi95_mm : 0.0;
+  r.identifiable = a.identifiable;
+  return r;
+}
+
+ui::AnalysisResult toUi(const analysis::FitResult& fit) {
+  ui::AnalysisResult r;
+  r.method = analysis::fitMethodName(fit.method);
+  r.tc = toUi(fit.tc);
+  r.st = toUi(fit.st);
+  r.rom.dorsiflexion_deg = fit.rom.dorsiflexion.value_deg;
+  r.rom.plantarflexion_deg = fit.rom.plantarflexion.value_deg;
+  r.rom.inversion_deg = fit.rom.inversion.value_deg;
+  r.rom.eversion_deg = fit.rom.eversion.value_deg;
+  r.rom.ci95_deg = {finite(fit.rom.dorsiflexion.ci95_deg), finite(fit.rom.plantarflexion.ci95_deg),
+                    finite(fit.rom.inversion.ci95_deg), finite(fit.rom.eversion.ci95_deg)};
+  r.rms_mm = fit.rms_mm;
+  return r;
+}
+
+storage::AxisResult toStored(const analysis::AxisEstimate& a) {
+  storage::AxisResult r;
+  r.point_mm = a.line.point_mm;
+  r.direction = a.line.direction;
+  r.directionCi95_deg = finite(a.directionCi95_deg);
+  r.pointCi95_mm = finite(a.pointCi95_mm);
+  return r;
+}
+
+}  // namespace
+
+SessionController::SessionController(ui::MainWindow& window, ui::AppSettings settings,
+                                     storage::DatabaseConfig database,
+                                     device::DeviceProfile profile, QObject* parent)
+    : QObject(parent),
+      m_window(window),
+      m_settings(std::move(settings)),
+      m_databaseConfig(std::move(database)),
+      m_profile(std::move(profile)) {
+  qRegisterMetaType<LiveBatch>();
+  qRegisterMetaType<CapturedTrial>();
+  qRegisterMetaType<ui::TrialKind>();
+  qRegisterMetaType<ui::TrialQuality>();
+
+  m_patients.setHorizontalHeaderLabels({tr("Name"), tr("Identifier")});
+  m_window.patientPanel()->setPatientsModel(&m_patients);
+  m_window.patientPanel()->setSessionsModel(&m_sessions);
+  m_window.banner()->setCalibrationMaxAgeDays(m_settings.calibrationMaxAgeDays);
+
+  ui::LivePlots* plots = m_window.liveView()->plots();
+  QStringList ids;
+  for (const auto& s : m_profile.sensors) ids << s.id;
+  plots->setWireIds(ids);
+  plots->setWindow(m_settings.plotWindow_s);
+  plots->setJerkThreshold(m_settings.jerkThreshold);
+  m_window.captureView()->setPlan(m_settings.neutralTrials, m_settings.trialsPerKind);
+
+  // The device link lives on its own thread.
+  acquisition::JerkTriggerOptions trigger;
+  trigger.startThreshold_gps = m_settings.jerkThreshold;
+  trigger.stopThreshold_gps = std::min(trigger.stopThreshold_gps, m_settings.jerkThreshold);
+  trigger.hold_ms = m_settings.jerkHold_ms;
+  m_worker = new LinkWorker(m_profile, trigger);
+  m_worker->moveToThread(&m_linkThread);
+  connect(&m_linkThread, &QThread::finished, m_worker, &QObject::deleteLater);
+  m_linkThread.setObjectName(QStringLiteral("turmell-link"));
+  m_linkThread.start();
+
+  connect(m_worker, &LinkWorker::batch, this, [this](const LiveBatch& b) {
+    ui::LivePlots* p = m_window.liveView()->plots();
+    for (const ui::LiveSample& s : b.samples) p->addSample(s);
+    m_window.liveView()->platformView()->setState(b.view);
+    m_linkStatus = b.link;
+    m_window.setLinkStatus(b.link);
+  });
+  connect(m_worker, &LinkWorker::trialStarted, this, [this](double t) {
+    m_window.liveView()->plots()->addTrialMark(t, true);
+    m_window.captureView()->trialStarted();
+  });
+  connect(m_worker, &LinkWorker::trialEnded, this,
+          [this](double t) { m_window.liveView()->plots()->addTrialMark(t, false); });
+  connect(m_worker, &LinkWorker::trialRecording, m_window.captureView(),
+          &ui::CaptureView::setRecordingProgress);
+  connect(m_worker, &LinkWorker::trialCaptured, this, &SessionController::onTrialCaptured);
+  connect(m_worker, &LinkWorker::linkProblem, this, [this](const QString& message, bool lost) {
+    m_window.notice()->showNotice(
+        message, lost ? ui::NoticeBar::Level::Warning : ui::NoticeBar::Level::Info);
+    if (lost) m_window.captureView()->interrupt(message);
+  });
+  connect(m_worker, &LinkWorker::linkRestored, this, [this] {
+    m_window.notice()->showNotice(tr("The device link is back."), ui::NoticeBar::Level::Info);
+  });
+
+  // Window actions.
+  connect(&m_window, &ui::MainWindow::connectRequested, this, [this] {
+    ui::ConnectionDialog dialog(acquisition::SerialTransport::availablePorts(), m_lastConnection,
+                                &m_window);
+    if (dialog.exec() == QDialog::Accepted) connectTo(dialog.request());
+  });
+  connect(&m_window, &ui::MainWindow::disconnectRequested, this, [this] {
+    QMetaObject::invokeMethod(m_worker, &LinkWorker::close, Qt::QueuedConnection);
+  });
+  connect(&m_window, &ui::MainWindow::newPatientRequested, this, &SessionController::newPatient);
+  connect(&m_window, &ui::MainWindow::newSessionRequested, this, &SessionController::newSession);
+  connect(&m_window, &ui::MainWindow::settingsRequested, this, &SessionController::editSettings);
+  connect(&m_window, &ui::MainWindow::calibrateRequested, this, [this] {
+    m_window.notice()->showNotice(
+        tr("The calibration wizard is not part of this build yet; the device profile's "
+           "calibration is in use."),
+        ui::NoticeBar::Level::Info);
+  });
+  connect(&m_window, &ui::MainWindow::registerRequested, this, [this] {
+    m_window.notice()->showNotice(
+        tr("The malleoli registration wizard is not part of this build yet."),
+        ui::NoticeBar::Level::Info);
+  });
+  connect(&m_window, &ui::MainWindow::analyseRequested, this,
+          [this] { analyse(analysis::FitMethod::Poe, false); });
+  connect(&m_window, &ui::MainWindow::reportRequested, this, &SessionController::showReportPreview);
+  connect(m_window.reportView(), &ui::ReportView::refreshRequested, this,
+          &SessionController::showReportPreview);
+  connect(m_window.reportView(), &ui::ReportView::exportRequested, this, [this] {
+    m_window.notice()->showNotice(tr("PDF and CSV export come with the report module."),
+                                  ui::NoticeBar::Level::Info);
+  });
+
+  // Patients and sessions.
+  connect(m_window.patientPanel(), &ui::PatientPanel::patientSelected, this,
+          [this](const QModelIndex& index) {
+            selectPatient(m_patients.data(index.siblingAtColumn(0), kIdRole).toLongLong());
+          });
+  connect(m_window.patientPanel(), &ui::PatientPanel::sessionSelected, this,
+          [this](const QModelIndex& index) {
+            selectSession(m_sessions.data(index, kIdRole).toLongLong());
+          });
+
+  // Guided capture.
+  ui::CaptureView* capture = m_window.captureView();
+  connect(capture, &ui::CaptureView::armRequested, this, &SessionController::onArm);
+  connect(capture, &ui::CaptureView::manualStartRequested, m_worker, &LinkWorker::manualStart);
+  connect(capture, &ui::CaptureView::manualStopRequested, m_worker, &LinkWorker::manualStop);
+  connect(capture, &ui::CaptureView::acceptRequested, this, &SessionController::onAccept);
+  connect(capture, &ui::CaptureView::redoRequested, this, &SessionController::onRedo);
+  connect(&m_window, &ui::MainWindow::captureRequested, this, [this] {
+    m_accepted.clear();
+    m_window.captureView()->setPlan(m_settings.neutralTrials, m_settings.trialsPerKind);
+  });
+  connect(capture, &ui::CaptureView::captureFinished, this, [this] {
+    if (m_demo) analyse(analysis::FitMethod::Poe, false);
+  });
+
+  // Analysis.
+  connect(&m_fit, &QFutureWatcher<analysis::FitResult>::finished, this,
+          &SessionController::onFitDone);
+  connect(m_window.resultsView(), &ui::ResultsView::cancelFitRequested, this,
+          [this] { m_cancelFit = true; });
+  connect(m_window.resultsView(), &ui::ResultsView::compareMethodRequested, this,
+          [this](const QString& method) {
+            analyse(analysis::parseFitMethod(method).value_or(analysis::FitMethod::Circles), true);
+          });
+  connect(m_window.resultsView()->chart(), &ui::ManifoldChart::geodesicRequested, this,
+          &SessionController::showGeodesic);
+  auto* progressTimer = new QTimer(this);
+  progressTimer->setInterval(100);
+  connect(progressTimer, &QTimer::timeout, this, [this] {
+    if (m_fit.isRunning()) {
+      m_window.resultsView()->setFitProgress(m_fitProgress_permille.load() / 1000.0);
+    }
+  });
+  progressTimer->start();
+}
+
+SessionController::~SessionController() {
+  m_cancelFit = true;
+  m_fit.waitForFinished();
+  if (m_writer) m_writer->finish(storage::TrialStatus::Interrupted);
+  QMetaObject::invokeMethod(m_worker, &LinkWorker::close, Qt::BlockingQueuedConnection);
+  m_linkThread.quit();
+  m_linkThread.wait();
+}
+
+bool SessionController::openRecords(QString* message) {
+  storage::OpenReport report;
+  m_database = storage::Database::open(m_databaseConfig, &report);
+  if (!m_database) {
+    if (message) *message = report.message;
+    return false;
+  }
+  m_records = std::make_unique<storage::ClinicalRecords>(*m_database);
+  if (!report.recoveredTrials.empty()) {
+    m_window.notice()->showNotice(
+        tr("%n interrupted trial(s) from the last run were kept and marked interrupted.", nullptr,
+           static_cast<int>(report.recoveredTrials.size())),
+        ui::NoticeBar::Level::Info);
+  }
+  reloadPatients();
+  return true;
+}
+
+void SessionController::reloadPatients() {
+  m_patients.removeRows(0, m_patients.rowCount());
+  if (!m_records) return;
+  for (const storage::Patient& p : m_records->patients()) {
+    auto* name = new QStandardItem(p.name);
+    name->setData(p.id, kIdRole);
+    m_patients.appendRow({name, new QStandardItem(p.identifier)});
+  }
+  m_window.patientPanel()->patientsView()->resizeColumnToContents(0);
+}
+
+void SessionController::reloadSessions() {
+  m_sessions.clear();
+  if (!m_records || !m_patient) return;
+  for (const storage::Session& s : m_records->sessionsOfPatient(m_patient->id)) {
+    auto* item = new QStandardItem(
+        tr("%1 · %2").arg(QLocale().toString(s.startedAt.toLocalTime(), QLocale::ShortFormat),
+                          ui::StatusBanner::sideName(uiSide(s.side))));
+    item->setData(s.id, kIdRole);
+    m_sessions.appendRow(item);
+  }
+}
+
+void SessionController::selectPatient(qint64 id) {
+  if (!m_records) return;
+  m_patient = m_records->patient(id);
+  m_session.reset();
+  reloadSessions();
+  updateContext();
+}
+
+void SessionController::selectSession(qint64 id) {
+  if (!m_records) return;
+  m_session = m_records->session(id);
+  m_accepted.clear();
+  m_result.reset();
+  m_window.resultsView()->clear();
+  updateContext();
+}
+
+void SessionController::updateContext() {
+  ui::SessionContext c;
+  if (m_patient) {
+    c.patientName = m_patient->name;
+    c.patientIdentifier = m_patient->identifier;
+  }
+  if (m_session) c.side = uiSide(m_session->side);
+  c.calibrationDate = m_calibrationDate;
+  c.calibrationDevice = m_profile.serial;
+  m_window.setContext(c);
+}
+
+void SessionController::connectTo(const ui::ConnectionRequest& request) {
+  m_lastConnection = request;
+  m_window.notice()->clearNotice();
+  switch (request.kind) {
+    case ui::LinkKind::Simulated:
+      QMetaObject::invokeMethod(m_worker,
+                                [w = m_worker, fast = m_demo] { w->openSimulated(fast); });
+      break;
+    case ui::LinkKind::Device:
+      m_settings.lastPort = request.port;
+      m_settings.lastBaud = request.baud;
+      QMetaObject::invokeMethod(
+          m_worker, [w = m_worker, request] { w->openSerial(request.port, request.baud); });
+      break;
+    case ui::LinkKind::Replay:
+      QMetaObject::invokeMethod(m_worker,
+                                [w = m_worker, request] { w->openReplay(request.replayFile); });
+      break;
+    case ui::LinkKind::Disconnected:
+      break;
+  }
+  if (request.kind == ui::LinkKind::Simulated) ensureDemoCalibration();
+}
+
+void SessionController::ensureDemoCalibration() {
+  // The simulated device is calibrated exactly as its profile says.
+  m_calibrationDate = QDateTime::currentDateTime();
+  updateContext();
+}
+
+void SessionController::newPatient() {
+  if (!m_records) return;
+  bool ok = false;
+  const QString name =
+      QInputDialog::getText(&m_window, tr("New patient"), tr("Name:"), QLineEdit::Normal, {}, &ok)
+          .trimmed();
+  if (!ok || name.isEmpty()) return;
+  const QString identifier =
+      QInputDialog::getText(&m_window, tr("New patient"), tr("Clinic identifier:"),
+                            QLineEdit::Normal, {}, &ok)
+          .trimmed();
+  if (!ok) return;
+  storage::Patient p;
+  p.name = name;
+  p.identifier = identifier;
+  const storage::WriteResult r = m_records->addPatient(p);
+  if (!r) {
+    m_window.notice()->showNotice(r.error, ui::NoticeBar::Level::Error);
+    return;
+  }
+  reloadPatients();
+  selectPatient(r.id);
+}
+
+void SessionController::newSession() {
+  if (!m_records || !m_patient) return;
+  const QStringList sides = {ui::StatusBanner::sideName(ui::Side::Left),
+                             ui::StatusBanner::sideName(ui::Side::Right)};
+  bool ok = false;
+  const QString side = QInputDialog::getItem(&m_window, tr("New session"),
+                                             tr("Which ankle is measured?"), sides, 0, false, &ok);
+  if (!ok) return;
+  storage::Session s;
+  s.patientId = m_patient->id;
+  s.side = side == sides[0] ? storage::Side::Left : storage::Side::Right;
+  s.startedAt = QDateTime::currentDateTimeUtc();
+  const storage::WriteResult r = m_records->addSession(s);
+  if (!r) {
+    m_window.notice()->showNotice(r.error, ui::NoticeBar::Level::Error);
+    return;
+  }
+  reloadSessions();
+  selectSession(r.id);
+}
+
+void SessionController::editSettings() {
+  ui::SettingsDialog dialog(m_settings, &m_window);
+  if (dialog.exec() != QDialog::Accepted) return;
+  const QString oldLanguage = m_settings.language;
+  m_settings = dialog.settings();
+  QSettings store;
+  m_settings.save(store);
+  m_window.banner()->setCalibrationMaxAgeDays(m_settings.calibrationMaxAgeDays);
+  m_window.liveView()->plots()->setWindow(m_settings.plotWindow_s);
+  m_window.liveView()->plots()->setJerkThreshold(m_settings.jerkThreshold);
+  if (m_settings.language != oldLanguage) {
+    m_window.notice()->showNotice(tr("The new language is used from the next start."),
+                                  ui::NoticeBar::Level::Info);
+  }
+}
+
+void SessionController::onArm(int /*step*/, ui::TrialKind kind) {
+  if (m_writer) m_writer->finish(storage::TrialStatus::Rejected);
+  m_writer.reset();
+  qint64 trialId = 0;
+  if (m_records && m_session) {
+    const storage::WriteResult r =
+        m_records->beginTrial(m_session->id, storedKind(kind), QDateTime::currentMSecsSinceEpoch());
+    if (r) {
+      trialId = r.id;
+      m_writer = std::make_unique<storage::CaptureWriter>(m_databaseConfig, trialId);
+      connect(m_writer.get(), &storage::CaptureWriter::failed, this, [this](const QString& m) {
+        m_window.notice()->showNotice(tr("Storing the trial failed: %1").arg(m),
+                                      ui::NoticeBar::Level::Error);
+      });
+    } else {
+      m_window.notice()->showNotice(r.error, ui::NoticeBar::Level::Error);
+    }
+  }
+  storage::CaptureWriter* writer = m_writer.get();
+  QMetaObject::invokeMethod(
+      m_worker, [w = m_worker, kind, trialId, writer] { w->arm(kind, trialId, writer); });
+}
+
+void SessionController::onTrialCaptured(const CapturedTrial& trial) {
+  m_lastTrial = trial;
+  m_window.captureView()->trialFinished(trial.quality);
+  if (m_demo) {
+    QTimer::singleShot(400, m_window.captureView(), &ui::CaptureView::accept);
+  }
+}
+
+void SessionController::onAccept(int /*step*/) {
+  if (m_writer) m_writer->finish(storage::TrialStatus::Complete);
+  m_writer.reset();
+  if (m_lastTrial) {
+    m_accepted.insert(m_accepted.end(), m_lastTrial->poses.begin(), m_lastTrial->poses.end());
+  }
+  m_lastTrial.reset();
+}
+
+void SessionController::onRedo(int /*step*/) {
+  if (m_writer) m_writer->finish(storage::TrialStatus::Rejected);
+  m_writer.reset();
+  m_lastTrial.reset();
+}
+
+void SessionController::analyse(analysis::FitMethod method, bool comparison) {
+  if (m_fit.isRunning()) return;
+  if (m_accepted.empty()) {
+    m_window.notice()->showNotice(tr("No accepted trials in this session yet: capture first."),
+                                  ui::NoticeBar::Level::Info);
+    return;
+  }
+  m_cancelFit = false;
+  m_fitProgress_permille = 0;
+  m_fitIsComparison = comparison;
+  m_window.resultsView()->setFitProgress(0.0);
+  analysis::FitOptions options;
+  options.method = method;
+  options.progress = [this](double fraction, const QString&) {
+    m_fitProgress_permille = static_cast<int>(fraction * 1000.0);
+    return !m_cancelFit.load();
+  };
+  const std::vector<analysis::LabelledPose> poses = m_accepted;
+  m_fit.setFuture(
+      QtConcurrent::run([poses, options] { return analysis::fitAnkleAxes(poses, options); }));
+}
+
+void SessionController::onFitDone() {
+  m_window.resultsView()->setFitProgress(std::nullopt);
+  const analysis::FitResult fit = m_fit.result();
+  if (!fit.ok()) {
+    m_window.notice()->showNotice(fit.status == analysis::FitStatus::Cancelled
+                                      ? tr("The fit was cancelled.")
+                                      : tr("The fit failed: %1").arg(fit.message),
+                                  ui::NoticeBar::Level::Warning);
+    if (m_demo) emit demoFinished(false);
+    return;
+  }
+  showResult(fit, m_fitIsComparison);
+}
+
+void SessionController::showResult(const analysis::FitResult& fit, bool comparison) {
+  ui::ResultsView* view = m_window.resultsView();
+  if (comparison) {
+    view->setComparisonMethodResult(toUi(fit));
+    return;
+  }
+  m_result = fit;
+  view->setResult(toUi(fit));
+
+  // Chart: the trajectories of the non-neutral trials and the region they visited.
+  ui::ManifoldChartData chart;
+  std::vector<Eigen::Vector2d> angles;
+  for (std::size_t i = 0; i < m_accepted.size() && i < fit.angles_deg.size(); ++i) {
+    const analysis::Trial t = m_accepted[i].trial;
+    if (t == analysis::Trial::Neutral) continue;
+    const ui::TrialKind kind =
+        t == analysis::Trial::Flexion ? ui::TrialKind::Flexion : ui::TrialKind::Inversion;
+    if (chart.trajectories.empty() || chart.trajectories.back().kind != kind ||
+        (i > 0 && m_accepted[i - 1].trial != t)) {
+      chart.trajectories.push_back({kind, {}});
+    }
+    const Eigen::Vector2d& a = fit.angles_deg[i];
+    chart.trajectories.back().theta_deg.append(QPointF(a.x(), a.y()));
+    angles.push_back(a);
+  }
+  for (const Eigen::Vector2d& p : analysis::romOutline(angles)) {
+    chart.romOutline_deg.append(QPointF(p.x(), p.y()));
+  }
+  view->chart()->setData(chart);
+
+  // PM surface over the visited region, with the trajectories on it.
+  analysis::ChartRange range;
+  range.theta1Min_deg = -fit.rom.plantarflexion.value_deg - 5.0;
+  range.theta1Max_deg = fit.rom.dorsiflexion.value_deg + 5.0;
+  range.theta2Min_deg = -fit.rom.eversion.value_deg - 5.0;
+  range.theta2Max_deg = fit.rom.inversion.value_deg + 5.0;
+  const analysis::CentreSurface surface = analysis::sampleCentreSurface(fit.model, range, 25, 25);
+  ui::ManifoldSurfaceData surfaceData;
+  surfaceData.rows = static_cast<int>(surface.theta1_deg.size());
+  surfaceData.cols = static_cast<int>(surface.theta2_deg.size());
+  surfaceData.points_base_mm = surface.points_mm;
+  for (const auto& t : chart.trajectories) {
+    std::vector<Eigen::Vector3d> path;
+    for (const QPointF& p : t.theta_deg) path.push_back(fit.model.platformAt(p.x(), p.y()).PM);
+    surfaceData.trajectories_base_mm.push_back(std::move(path));
+  }
+  view->surface()->setData(surfaceData);
+
+  // The axes in the live 3D view.
+  const ui::AxisLine tc{fit.tc.line.point_mm, fit.tc.line.direction};
+  const ui::AxisLine st{fit.st.line.point_mm, fit.st.line.direction};
+  QMetaObject::invokeMethod(
+      m_worker, [w = m_worker, tc, st] { w->setOverlay(std::nullopt, std::nullopt, tc, st); });
+
+  // The result is part of the session's record.
+  if (m_records && m_session) {
+    storage::Result r;
+    r.sessionId = m_session->id;
+    r.computedAt = QDateTime::currentDateTimeUtc();
+    r.method = analysis::fitMethodName(fit.method);
+    r.softwareVersion = QString::fromLatin1(kVersion);
+    r.parameters = QStringLiteral("{\"method\": \"%1\"}").arg(r.method);
+    r.tc = toStored(fit.tc);
+    r.st = toStored(fit.st);
+    r.dorsiflexion_deg = fit.rom.dorsiflexion.value_deg;
+    r.plantarflexion_deg = fit.rom.plantarflexion.value_deg;
+    r.inversion_deg = fit.rom.inversion.value_deg;
+    r.eversion_deg = fit.rom.eversion.value_deg;
+    r.rms_mm = fit.rms_mm;
+    const storage::WriteResult w = m_records->addResult(r);
+    if (!w) m_window.notice()->showNotice(w.error, ui::NoticeBar::Level::Error);
+  }
+
+  // Left/right: the latest result of the other ankle's session of the same patient.
+  if (m_records && m_patient && m_session) {
+    std::optional<ui::AnalysisResult> other;
+    for (const storage::Session& s : m_records->sessionsOfPatient(m_patient->id)) {
+      if (s.side == m_session->side) continue;
+      const auto results = m_records->resultsOfSession(s.id);
+      if (results.empty()) continue;
+      const storage::Result& o = results.back();
+      ui::AnalysisResult u;
+      u.method = o.method;
+      u.tc.direction = o.tc.direction;
+      u.tc.sagittalPoint_mm = o.tc.point_mm;
+      u.st.direction = o.st.direction;
+      u.st.sagittalPoint_mm = o.st.point_mm;
+      u.rom.dorsiflexion_deg = o.dorsiflexion_deg.value_or(0.0);
+      u.rom.plantarflexion_deg = o.plantarflexion_deg.value_or(0.0);
+      u.rom.inversion_deg = o.inversion_deg.value_or(0.0);
+      u.rom.eversion_deg = o.eversion_deg.value_or(0.0);
+      other = u;
+    }
+    view->setOtherSide(uiSide(m_session->side), other);
+  }
+  m_window.reportView()->setExportEnabled(true);
+  showReportPreview();
+
+  if (m_demo) {
+    m_window.showView(ui::MainWindow::View::Results);
+    // Show a geodesic across the visited region, as a physiotherapist's two clicks would.
+    ui::ManifoldChart* c = view->chart();
+    c->pick(QPointF(-0.6 * fit.rom.plantarflexion.value_deg, -0.6 * fit.rom.eversion.value_deg));
+    c->pick(QPointF(0.6 * fit.rom.dorsiflexion.value_deg, 0.6 * fit.rom.inversion.value_deg));
+  }
+}
+
+void SessionController::showGeodesic(const QPointF& from, const QPointF& to) {
+  if (!m_result) return;
+  const analysis::TwoAxisModel model = m_result->model;
+  auto* watcher = new QFutureWatcher<std::optional<analysis::Geodesic>>(this);
+  connect(watcher, &QFutureWatcher<std::optional<analysis::Geodesic>>::finished, this,
+          [this, watcher] {
+            const std::optional<analysis::Geodesic> g = watcher->result();
+            watcher->deleteLater();
+            if (!g) {
+              m_window.notice()->showNotice(tr("No geodesic found between these points."),
+                                            ui::NoticeBar::Level::Info);
+            } else {
+              QVector<QPointF> path;
+              for (const Eigen::Vector2d& p : g->chart_deg) path.append(QPointF(p.x(), p.y()));
+              m_window.resultsView()->chart()->setGeodesic(path, g->length_mm);
+            }
+            if (m_demo) emit demoFinished(true);
+          });
+  watcher->setFuture(QtConcurrent::run([model, from, to] {
+    return analysis::geodesic(model, Eigen::Vector2d(from.x(), from.y()),
+                              Eigen::Vector2d(to.x(), to.y()));
+  }));
+}
+
+void SessionController::showReportPreview() {
+  if (!m_result) return;
+  const QLocale l;
+  const ui::AnalysisResult r = toUi(*m_result);
+  auto axisRow = [&](const QString& name, const ui::AxisResult& a) {
+    return QStringLiteral(
+               "<tr><td><b>%1</b></td><td>(%2, %3, %4)</td><td>(%5, %6, %7)</td>"
+               "<td>%8°</td><td>%9 mm</td><td>%10</td></tr>")
+        .arg(name, l.toString(a.direction.x(), 'f', 3), l.toString(a.direction.y(), 'f', 3),
+             l.toString(a.direction.z(), 'f', 3), l.toString(a.sagittalPoint_mm.x(), 'f', 1),
+             l.toString(a.sagittalPoint_mm.y(), 'f', 1), l.toString(a.sagittalPoint_mm.z(), 'f', 1),
+             l.toString(a.directionCi95_deg, 'f', 1), l.toString(a.pointCi95_mm, 'f', 1))
+        .arg(a.identifiable ? tr("yes") : tr("no"));
+  };
+  QString html = QStringLiteral("<h2>%1</h2>").arg(tr("Ankle axes report (preview)"));
+  if (m_patient) {
+    html += QStringLiteral("<p>%1: <b>%2</b> (%3)<br>%4: %5</p>")
+                .arg(tr("Patient"), m_patient->name.toHtmlEscaped(),
+                     m_patient->identifier.toHtmlEscaped(), tr("Side"),
+                     m_session ? ui::StatusBanner::sideName(uiSide(m_session->side)) : QString());
+  }
+  html += QStringLiteral(
+              "<h3>%1</h3><table border=1 cellpadding=4><tr><th></th><th>%2</th>"
+              "<th>%3</th><th>%4</th><th>%5</th><th>%6</th></tr>")
+              .arg(tr("Axes"), tr("Direction"), tr("Sagittal point (mm)"), tr("± direction"),
+                   tr("± point"), tr("Identifiable"));
+  html += axisRow(tr("TC"), r.tc) + axisRow(tr("ST"), r.st) + QStringLiteral("</table>");
+  html += QStringLiteral("<h3>%1</h3><p>%2 %3° · %4 %5° · %6 %7° · %8 %9°</p>")
+              .arg(tr("Range of motion"), tr("Dorsiflexion"),
+                   l.toString(r.rom.dorsiflexion_deg, 'f', 1), tr("Plantarflexion"),
+                   l.toString(r.rom.plantarflexion_deg, 'f', 1), tr("Inversion"),
+                   l.toString(r.rom.inversion_deg, 'f', 1), tr("Eversion"),
+                   l.toString(r.rom.eversion_deg, 'f', 1));
+  m_window.reportView()->setPreviewHtml(html);
+}
+
+void SessionController::runDemo() {
+  m_demo = true;
+  if (!m_records) {
+    emit demoFinished(false);
+    return;
+  }
+  // The demo patient and a session of the right ankle.
+  std::optional<storage::Patient> patient =
+      m_records->patientByIdentifier(QStringLiteral("DEMO-0001"));
+  if (!patient) {
+    storage::Patient p;
+    p.name = tr("Demo Patient");
+    p.identifier = QStringLiteral("DEMO-0001");
+    p.height_mm = 1750.0;
+    const storage::WriteResult r = m_records->addPatient(p);
+    if (!r) {
+      m_window.notice()->showNotice(r.error, ui::NoticeBar::Level::Error);
+      emit demoFinished(false);
+      return;
+    }
+    patient = m_records->patient(r.id);
+  }
+  reloadPatients();
+  for (int row = 0; row < m_patients.rowCount(); ++row) {
+    if (m_patients.item(row, 0)->data(kIdRole).toLongLong() == patient->id) {
+      m_window.patientPanel()->selectPatientRow(row);
+    }
+  }
+  selectPatient(patient->id);
+  storage::Session s;
+  s.patientId = patient->id;
+  s.side = storage::Side::Right;
+  s.startedAt = QDateTime::currentDateTimeUtc();
+  s.notes = tr("Scripted demo session on the simulated device.");
+  const storage::WriteResult r = m_records->addSession(s);
+  if (!r) {
+    emit demoFinished(false);
+    return;
+  }
+  reloadSessions();
+  m_window.patientPanel()->selectSessionRow(m_sessions.rowCount() - 1);
+  selectSession(r.id);
+
+  ui::ConnectionRequest sim;
+  sim.kind = ui::LinkKind::Simulated;
+  connectTo(sim);
+  m_window.showView(ui::MainWindow::View::Capture);
+  m_accepted.clear();
+  m_window.captureView()->setPlan(m_settings.neutralTrials, m_settings.trialsPerKind);
+  QTimer::singleShot(800, m_window.captureView(), &ui::CaptureView::begin);
+}
+
+}  // namespace turmell::app

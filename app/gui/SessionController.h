@@ -1,0 +1,101 @@
+#pragma once
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QStandardItemModel>
+#include <QThread>
+#include <atomic>
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "LinkWorker.h"
+#include "turmell/analysis/AxisFit.h"
+#include "turmell/device/DeviceProfile.h"
+#include "turmell/storage/CaptureWriter.h"
+#include "turmell/storage/ClinicalRecords.h"
+#include "turmell/storage/Database.h"
+#include "turmell/ui/AppSettings.h"
+#include "turmell/ui/ConnectionDialog.h"
+#include "turmell/ui/MainWindow.h"
+
+// Wires the main window to the core: records (patients, sessions, trials, results), the device
+// link on its own thread, the guided capture and the axis fit in the background. This is the
+// only place that knows both sides.
+namespace turmell::app {
+
+class SessionController : public QObject {
+  Q_OBJECT
+
+ public:
+  SessionController(ui::MainWindow& window, ui::AppSettings settings,
+                    storage::DatabaseConfig database, device::DeviceProfile profile,
+                    QObject* parent = nullptr);
+  ~SessionController() override;
+
+  // False (with a message for the user) when the database could not be opened.
+  bool openRecords(QString* message);
+
+  // The scripted demo session: demo patient, right ankle, simulated device, neutral, flexion and
+  // inversion trials, analysis; ends on the Results view and emits demoFinished().
+  void runDemo();
+
+ signals:
+  void demoFinished(bool ok);
+
+ private:
+  void reloadPatients();
+  void reloadSessions();
+  void selectPatient(qint64 id);
+  void selectSession(qint64 id);
+  void updateContext();
+  void connectTo(const ui::ConnectionRequest& request);
+  void newPatient();
+  void newSession();
+  void editSettings();
+  void onArm(int step, ui::TrialKind kind);
+  void onTrialCaptured(const CapturedTrial& trial);
+  void onAccept(int step);
+  void onRedo(int step);
+  void analyse(analysis::FitMethod method, bool comparison);
+  void onFitDone();
+  void showResult(const analysis::FitResult& fit, bool comparison);
+  void showReportPreview();
+  void showGeodesic(const QPointF& from, const QPointF& to);
+  void ensureDemoCalibration();
+
+  ui::MainWindow& m_window;
+  ui::AppSettings m_settings;
+  storage::DatabaseConfig m_databaseConfig;
+  device::DeviceProfile m_profile;
+  std::unique_ptr<storage::Database> m_database;
+  std::unique_ptr<storage::ClinicalRecords> m_records;
+
+  QStandardItemModel m_patients;
+  QStandardItemModel m_sessions;
+  std::optional<storage::Patient> m_patient;
+  std::optional<storage::Session> m_session;
+  std::optional<QDateTime> m_calibrationDate;
+
+  QThread m_linkThread;
+  LinkWorker* m_worker = nullptr;
+  ui::ConnectionRequest m_lastConnection;
+  ui::LinkStatus m_linkStatus;
+
+  // Trials of the current capture: the writer of the trial being captured, and the poses of
+  // accepted (and the last captured) trials.
+  std::unique_ptr<storage::CaptureWriter> m_writer;
+  std::optional<CapturedTrial> m_lastTrial;
+  std::vector<analysis::LabelledPose> m_accepted;
+
+  QFutureWatcher<analysis::FitResult> m_fit;
+  std::atomic<bool> m_cancelFit{false};
+  std::atomic<int> m_fitProgress_permille{0};
+  bool m_fitIsComparison = false;
+  std::optional<analysis::FitResult> m_result;
+
+  bool m_demo = false;
+};
+
+}  // namespace turmell::app

@@ -1,0 +1,107 @@
+#include <gtest/gtest.h>
+
+#include <QSignalSpy>
+
+#include "turmell/ui/CaptureView.h"
+
+namespace turmell::ui {
+namespace {
+
+TrialQuality goodQuality(TrialKind kind) {
+  TrialQuality q;
+  q.kind = kind;
+  q.samples = 400;
+  q.rangeCovered_deg = 25.0;
+  q.residual_mm = 0.4;
+  q.otherJointMoved_deg = 2.0;
+  return q;
+}
+
+TEST(CaptureView, PlansNeutralThenFlexionThenInversion) {
+  CaptureView view;
+  view.setPlan(1, 3);
+  ASSERT_EQ(view.steps().size(), 7u);
+  EXPECT_EQ(view.steps()[0].kind, TrialKind::Neutral);
+  EXPECT_EQ(view.steps()[1].kind, TrialKind::Flexion);
+  EXPECT_EQ(view.steps()[3].repetition, 3);
+  EXPECT_EQ(view.steps()[4].kind, TrialKind::Inversion);
+  EXPECT_EQ(view.currentStep(), -1);
+}
+
+TEST(CaptureView, AcceptingATrialArmsTheNext) {
+  CaptureView view;
+  view.setPlan(1, 1);
+  QSignalSpy armed(&view, &CaptureView::armRequested);
+  QSignalSpy accepted(&view, &CaptureView::acceptRequested);
+  view.begin();
+  ASSERT_EQ(armed.count(), 1);
+  EXPECT_EQ(armed.at(0).at(0).toInt(), 0);
+  EXPECT_EQ(view.steps()[0].state, CaptureView::StepState::Waiting);
+
+  view.trialStarted();
+  EXPECT_EQ(view.steps()[0].state, CaptureView::StepState::Recording);
+  view.trialFinished(goodQuality(TrialKind::Neutral));
+  EXPECT_EQ(view.steps()[0].state, CaptureView::StepState::Review);
+  view.accept();
+  EXPECT_EQ(accepted.count(), 1);
+  EXPECT_EQ(view.steps()[0].state, CaptureView::StepState::Accepted);
+  ASSERT_EQ(armed.count(), 2);
+  EXPECT_EQ(armed.at(1).at(0).toInt(), 1);
+  EXPECT_EQ(armed.at(1).at(1).value<TrialKind>(), TrialKind::Flexion);
+}
+
+TEST(CaptureView, RedoRepeatsTheSameStep) {
+  CaptureView view;
+  view.setPlan(1, 1);
+  QSignalSpy armed(&view, &CaptureView::armRequested);
+  QSignalSpy redone(&view, &CaptureView::redoRequested);
+  view.begin();
+  view.trialStarted();
+  view.trialFinished(goodQuality(TrialKind::Neutral));
+  view.redo();
+  EXPECT_EQ(redone.count(), 1);
+  EXPECT_EQ(view.currentStep(), 0);
+  EXPECT_EQ(armed.count(), 2);
+  EXPECT_EQ(view.steps()[0].state, CaptureView::StepState::Waiting);
+}
+
+TEST(CaptureView, AcceptIsIgnoredUntilTheTrialHasEnded) {
+  CaptureView view;
+  view.setPlan(1, 1);
+  QSignalSpy accepted(&view, &CaptureView::acceptRequested);
+  view.begin();
+  view.accept();
+  view.trialStarted();
+  view.accept();
+  EXPECT_EQ(accepted.count(), 0);
+}
+
+TEST(CaptureView, FinishesAfterTheLastAcceptedTrial) {
+  CaptureView view;
+  view.setPlan(1, 1);
+  QSignalSpy finished(&view, &CaptureView::captureFinished);
+  view.begin();
+  for (TrialKind kind : {TrialKind::Neutral, TrialKind::Flexion, TrialKind::Inversion}) {
+    view.trialStarted();
+    view.trialFinished(goodQuality(kind));
+    view.accept();
+  }
+  EXPECT_TRUE(view.finished());
+  EXPECT_EQ(view.acceptedCount(), 3);
+  EXPECT_EQ(finished.count(), 1);
+}
+
+TEST(CaptureView, AnInterruptedTrialIsCapturedAgain) {
+  CaptureView view;
+  view.setPlan(1, 1);
+  QSignalSpy armed(&view, &CaptureView::armRequested);
+  view.begin();
+  view.trialStarted();
+  view.interrupt(QStringLiteral("link lost"));
+  EXPECT_EQ(view.currentStep(), 0);
+  EXPECT_EQ(view.steps()[0].state, CaptureView::StepState::Waiting);
+  EXPECT_EQ(armed.count(), 2);
+}
+
+}  // namespace
+}  // namespace turmell::ui

@@ -1,0 +1,73 @@
+#include <gtest/gtest.h>
+
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTranslator>
+
+#include "turmell/ui/AppSettings.h"
+#include "turmell/ui/ConnectionDialog.h"
+
+namespace turmell::ui {
+namespace {
+
+TEST(ConnectionDialog, AcceptsATypedPortThatIsNotDetected) {
+  ConnectionRequest last;
+  last.kind = LinkKind::Device;
+  last.port = QStringLiteral("/tmp/ttyTurmell");
+  last.baud = 1000000;
+  ConnectionDialog dialog({QStringLiteral("/dev/ttyACM0")}, last);
+  const ConnectionRequest r = dialog.request();
+  EXPECT_EQ(r.kind, LinkKind::Device);
+  EXPECT_EQ(r.port, QStringLiteral("/tmp/ttyTurmell"));
+  EXPECT_EQ(r.baud, 1000000);
+}
+
+TEST(ConnectionDialog, ReplayNeedsAFile) {
+  ConnectionRequest last;
+  last.kind = LinkKind::Replay;
+  ConnectionDialog dialog({}, last);
+  auto* box = dialog.findChild<QDialogButtonBox*>();
+  ASSERT_NE(box, nullptr);
+  EXPECT_FALSE(box->button(QDialogButtonBox::Ok)->isEnabled());
+}
+
+TEST(AppSettings, SurviveASaveAndLoad) {
+  QTemporaryDir dir;
+  QSettings settings(dir.filePath(QStringLiteral("t.ini")), QSettings::IniFormat);
+  AppSettings a;
+  a.language = QStringLiteral("es");
+  a.jerkThreshold = 0.35;
+  a.trialsPerKind = 4;
+  a.databasePath = QStringLiteral("/data/clinic.sqlite");
+  a.save(settings);
+  const AppSettings b = AppSettings::load(settings);
+  EXPECT_EQ(b.language, QStringLiteral("es"));
+  EXPECT_DOUBLE_EQ(b.jerkThreshold, 0.35);
+  EXPECT_EQ(b.trialsPerKind, 4);
+  EXPECT_EQ(b.databasePath, QStringLiteral("/data/clinic.sqlite"));
+}
+
+TEST(AppSettings, RejectUnknownLanguagesAndWildCounts) {
+  QTemporaryDir dir;
+  QSettings settings(dir.filePath(QStringLiteral("t.ini")), QSettings::IniFormat);
+  settings.setValue(QStringLiteral("ui/language"), QStringLiteral("klingon"));
+  settings.setValue(QStringLiteral("capture/trialsPerKind"), 1000);
+  const AppSettings a = AppSettings::load(settings);
+  EXPECT_EQ(a.language, QStringLiteral("en"));
+  EXPECT_EQ(a.trialsPerKind, 10);
+}
+
+TEST(Translations, SpanishIsEmbeddedAndComplete) {
+  QTranslator translator;
+  ASSERT_TRUE(translator.load(QStringLiteral(":/i18n/turmell_es.qm")));
+  EXPECT_EQ(translator.translate("turmell::ui::MainWindow", "Results"),
+            QStringLiteral("Resultados"));
+  EXPECT_FALSE(translator.translate("turmell::ui::StatusBanner", "No patient selected").isEmpty());
+}
+
+}  // namespace
+}  // namespace turmell::ui

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <QSettings>
+#include <QString>
+
+namespace turmell::ui {
+
+// The persistent settings of the desktop application (QSettings, the platform's native store).
+struct AppSettings {
+  QString language = QStringLiteral("en");  // "en" or "es"
+  double jerkThreshold = 0.12;              // g/s: a trial starts when the jerk rises above it
+  int jerkHold_ms = 400;                    // ... and ends after this long below it
+  int trialsPerKind = 2;                    // flexion and inversion trials of a capture
+  int neutralTrials = 1;
+  int calibrationMaxAgeDays = 30;
+  QString deviceProfilePath;  // empty: the built-in prototype
+  QString databasePath;       // empty: the default location
+  QString lastPort;
+  int lastBaud = 500000;
+  double plotWindow_s = 10.0;
+
+  static AppSettings load(QSettings& settings);
+  void save(QSettings& settings) const;
+};
+
+}  // namespace turmell::ui

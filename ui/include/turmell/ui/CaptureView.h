@@ -1,0 +1,97 @@
+#pragma once
+
+#include <QWidget>
+#include <vector>
+
+#include "turmell/ui/ViewState.h"
+
+QT_BEGIN_NAMESPACE
+class QLabel;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+class QFormLayout;
+QT_END_NAMESPACE
+
+namespace turmell::ui {
+
+// The guided capture: neutral, then flexion and inversion trials (several of each). Each trial
+// is started and stopped by the jerk trigger (the app arms it and reports what it detected),
+// with a manual override; the trial's quality is shown before the physiotherapist accepts it or
+// redoes it. The view owns only the order of the steps; capturing, storing and judging are the
+// app's and the core's.
+class CaptureView : public QWidget {
+  Q_OBJECT
+
+ public:
+  enum class StepState { Pending, Waiting, Recording, Review, Accepted };
+  Q_ENUM(StepState)
+
+  struct Step {
+    TrialKind kind = TrialKind::Neutral;
+    int repetition = 1;  // 1-based within its kind
+    StepState state = StepState::Pending;
+  };
+
+  explicit CaptureView(QWidget* parent = nullptr);
+
+  // Resets the plan: `neutral` neutral trials, then `perKind` flexion and `perKind` inversion.
+  void setPlan(int neutral, int perKind);
+  const std::vector<Step>& steps() const { return m_steps; }
+  int currentStep() const { return m_current; }  // -1 before begin(), size() when all done
+  bool finished() const { return m_current >= static_cast<int>(m_steps.size()); }
+  int acceptedCount() const;
+
+  static QString kindName(TrialKind kind);
+  static QString instruction(TrialKind kind);
+
+ public slots:
+  // Starts (or restarts) the guided capture at the first step not yet accepted.
+  void begin();
+  // The trigger saw the movement start (or the manual start was honoured).
+  void trialStarted();
+  // Samples so far in the running trial.
+  void setRecordingProgress(int samples, double seconds);
+  // The trial ended (trigger or manual stop); its quality waits for accept or redo.
+  void trialFinished(const TrialQuality& quality);
+  void accept();
+  void redo();
+  // The device link went away mid-trial: back to waiting for this step.
+  void interrupt(const QString& reason);
+
+ signals:
+  // The app should arm the trigger for this step (a new trial of this kind).
+  void armRequested(int step, turmell::ui::TrialKind kind);
+  void manualStartRequested();
+  void manualStopRequested();
+  void acceptRequested(int step);
+  void redoRequested(int step);
+  void captureFinished();
+
+ private:
+  void refresh();
+  void arm();
+
+  std::vector<Step> m_steps;
+  int m_current = -1;
+  TrialQuality m_quality;
+  bool m_hasQuality = false;
+
+  QListWidget* m_list = nullptr;
+  QLabel* m_title = nullptr;
+  QLabel* m_instruction = nullptr;
+  QLabel* m_state = nullptr;
+  QProgressBar* m_progress = nullptr;
+  QLabel* m_samples = nullptr;
+  QLabel* m_range = nullptr;
+  QLabel* m_residual = nullptr;
+  QLabel* m_other = nullptr;
+  QLabel* m_note = nullptr;
+  QPushButton* m_begin = nullptr;
+  QPushButton* m_start = nullptr;
+  QPushButton* m_stop = nullptr;
+  QPushButton* m_accept = nullptr;
+  QPushButton* m_redo = nullptr;
+};
+
+}  // namespace turmell::ui

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <QWidget>
+#include <optional>
+
+#include "turmell/ui/ViewState.h"
+
+QT_BEGIN_NAMESPACE
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QTableWidget;
+class QTabWidget;
+QT_END_NAMESPACE
+
+namespace turmell::ui {
+
+class ManifoldChart;
+class ManifoldSurfaceView;
+
+// The session's results: the axes table (direction, sagittal point, Plücker coordinates, 95 %
+// confidence, identifiable or not), the ROM table, PoE vs circle method on demand, the manifold
+// chart with geodesics and the PM surface, and the left/right comparison when both ankles of the
+// patient are measured.
+class ResultsView : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ResultsView(QWidget* parent = nullptr);
+
+  // The result the tables show (the session's stored result), and optionally the other method's
+  // for comparison (shown side by side).
+  void setResult(const AnalysisResult& result);
+  void setComparisonMethodResult(const std::optional<AnalysisResult>& other);
+  // The other ankle of the same patient, when measured.
+  void setOtherSide(Side thisSide, const std::optional<AnalysisResult>& other);
+  void clear();
+
+  // A fit running in the background: progress 0..1, or hidden when done.
+  void setFitProgress(std::optional<double> fraction);
+
+  ManifoldChart* chart() const { return m_chart; }
+  ManifoldSurfaceView* surface() const { return m_surface; }
+  QTableWidget* axesTable() const { return m_axes; }
+  QTableWidget* romTable() const { return m_rom; }
+  QTableWidget* comparisonTable() const { return m_sides; }
+  bool hasResult() const { return m_result.has_value(); }
+
+ signals:
+  // Fit the session again with this method ("poe" or "circles").
+  void compareMethodRequested(const QString& method);
+  void cancelFitRequested();
+
+ private:
+  void fillAxes();
+  void fillRom();
+
+  std::optional<AnalysisResult> m_result;
+  std::optional<AnalysisResult> m_otherMethod;
+  QLabel* m_summary = nullptr;
+  QTableWidget* m_axes = nullptr;
+  QTableWidget* m_rom = nullptr;
+  QTableWidget* m_sides = nullptr;
+  QLabel* m_sidesLabel = nullptr;
+  QPushButton* m_compare = nullptr;
+  QProgressBar* m_progress = nullptr;
+  QPushButton* m_cancel = nullptr;
+  ManifoldChart* m_chart = nullptr;
+  ManifoldSurfaceView* m_surface = nullptr;
+};
+
+}  // namespace turmell::ui

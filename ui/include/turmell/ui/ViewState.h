@@ -1,0 +1,155 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <QDateTime>
+#include <QMetaType>
+#include <QPointF>
+#include <QString>
+#include <QVector>
+#include <array>
+#include <optional>
+#include <vector>
+
+// Plain data the views render. The views compute nothing: app/ fills these from the core objects
+// (device profile, trilateration, fits, records) and hands them over. All points are in the
+// device base frame, mm (wire exits in the plane z = 0, the platform below it, sagittal plane
+// y = 0); angles in degrees.
+namespace turmell::ui {
+
+// One draw-wire: its exit on the base and the platform vertex it pulls.
+struct WireState {
+  QString id;                                              // "l1M1"
+  Eigen::Vector3d exit_base_mm = Eigen::Vector3d::Zero();  // wire exit (anchor)
+  Eigen::Vector3d end_base_mm = Eigen::Vector3d::Zero();   // where it meets the platform
+  bool outOfRange = false;    // the measured length is outside the sensor's range
+  bool highResidual = false;  // the pose does not explain this wire's length
+};
+
+// A line to draw (an estimated axis): a point on it and a unit direction.
+struct AxisLine {
+  Eigen::Vector3d point_base_mm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();
+};
+
+// Everything the live 3D platform view shows.
+struct PlatformViewState {
+  // The three modules on the base (A, B, C): their centres, for drawing the module blocks.
+  std::array<Eigen::Vector3d, 3> moduleCentres_base_mm{
+      Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  double baseRadius_mm = 230.0;  // radius of the drawn base plate
+  std::vector<WireState> wires;  // seven
+  // The platform triangle A, B, C and its centre PM; empty while no pose is known.
+  std::optional<std::array<Eigen::Vector3d, 4>> platform_base_mm;
+  // Recent positions of A, B, C and PM, oldest first.
+  std::array<std::vector<Eigen::Vector3d>, 4> trails_base_mm;
+  std::optional<Eigen::Vector3d> mmp_base_mm;  // most medial malleolus point
+  std::optional<Eigen::Vector3d> mlp_base_mm;  // most lateral malleolus point
+  bool showSagittalPlane = true;               // the plane y = 0
+  std::optional<AxisLine> tcAxis;              // talocrural, once estimated
+  std::optional<AxisLine> stAxis;              // subtalar, once estimated
+};
+
+enum class LinkKind { Disconnected, Device, Simulated, Replay };
+
+// The device link as the status banner shows it.
+struct LinkStatus {
+  LinkKind kind = LinkKind::Disconnected;
+  QString description;        // port name, replay file, "simulated device"
+  double frameRate_hz = 0.0;  // frames per second actually received
+  qint64 droppedFrames = 0;   // sequence gaps since connecting
+  bool reconnecting = false;  // lost, trying to recover
+};
+
+enum class Side { Unknown, Left, Right };
+
+// Who and what is being measured: always visible, because mistakes here harm patients.
+struct SessionContext {
+  QString patientName;  // empty: no patient selected
+  QString patientIdentifier;
+  Side side = Side::Unknown;
+  QString examiner;
+  // The calibration in use; empty when the device has none.
+  std::optional<QDateTime> calibrationDate;
+  QString calibrationDevice;  // serial of the device the calibration belongs to
+  bool calibrationFromOtherDevice = false;
+};
+
+// The kinds of trial of a guided capture.
+enum class TrialKind { Neutral, Flexion, Inversion };
+
+// Per-trial quality shown before the physiotherapist accepts or redoes a trial. Limits come from
+// the settings; a value beyond its limit is highlighted.
+struct TrialQuality {
+  TrialKind kind = TrialKind::Neutral;
+  int samples = 0;
+  int minSamples = 20;
+  double rangeCovered_deg = 0.0;  // of the joint the trial moves (0 for neutral)
+  double minRange_deg = 10.0;
+  double residual_mm = 0.0;  // RMS pose residual over the trial
+  double maxResidual_mm = 2.0;
+  double otherJointMoved_deg = 0.0;  // rotation off the trial's main axis (the other joint)
+  double maxOtherJoint_deg = 8.0;
+  QString note;  // anything the core wants to say (e.g. "3 frames dropped")
+};
+
+// One estimated axis as the results table shows it (base frame, mm).
+struct AxisResult {
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();                       // unit
+  Eigen::Vector3d sagittalPoint_mm = Eigen::Vector3d::Zero();                 // on y = 0
+  Eigen::Matrix<double, 6, 1> plucker = Eigen::Matrix<double, 6, 1>::Zero();  // (ω : m), m in mm
+  double directionCi95_deg = 0.0;
+  double pointCi95_mm = 0.0;
+  bool identifiable = true;
+};
+
+// Range of motion, degrees, with the 95 % half-width where known.
+struct RomResult {
+  double dorsiflexion_deg = 0.0;
+  double plantarflexion_deg = 0.0;
+  double inversion_deg = 0.0;
+  double eversion_deg = 0.0;
+  // ± half-widths in the order dorsiflexion, plantarflexion, inversion, eversion.
+  std::array<std::optional<double>, 4> ci95_deg;
+};
+
+struct AnalysisResult {
+  QString method;  // "poe" or "circles"
+  AxisResult tc;
+  AxisResult st;
+  RomResult rom;
+  double rms_mm = 0.0;
+};
+
+// The (θ1, θ2) chart: ROM outline, trial trajectories, degrees.
+struct ChartTrajectory {
+  TrialKind kind = TrialKind::Flexion;
+  QVector<QPointF> theta_deg;  // x = θ1 (TC), y = θ2 (ST)
+};
+
+struct ManifoldChartData {
+  QVector<QPointF> romOutline_deg;  // closed polygon
+  std::vector<ChartTrajectory> trajectories;
+};
+
+// The PM surface over a (θ1, θ2) grid: rows × cols points (row-major), base frame, mm, and the
+// trials' PM trajectories on it.
+struct ManifoldSurfaceData {
+  int rows = 0;
+  int cols = 0;
+  std::vector<Eigen::Vector3d> points_base_mm;
+  std::vector<std::vector<Eigen::Vector3d>> trajectories_base_mm;
+};
+
+// One live sample for the plots: the seven lengths, relative IMU acceleration and its jerk.
+struct LiveSample {
+  double time_s = 0.0;
+  std::array<double, 7> lengths_mm{};
+  double relativeAcceleration = 0.0;  // |IMU2 − IMU1|, g
+  double jerk = 0.0;                  // the trigger's (smoothed) jerk, g/s
+};
+
+}  // namespace turmell::ui
+
+Q_DECLARE_METATYPE(turmell::ui::TrialKind)
+Q_DECLARE_METATYPE(turmell::ui::TrialQuality)
+Q_DECLARE_METATYPE(turmell::ui::LinkStatus)

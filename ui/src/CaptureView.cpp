@@ -1,0 +1,319 @@
+#include "turmell/ui/CaptureView.h"
+
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QLocale>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+namespace turmell::ui {
+
+namespace {
+
+void setVerdict(QLabel* label, const QString& text, bool ok) {
+  label->setText((ok ? QStringLiteral("✔ ") : QStringLiteral("✖ ")) + text);
+  label->setStyleSheet(ok ? QStringLiteral("color: #2e7d32;")
+                          : QStringLiteral("color: #c62828; font-weight: bold;"));
+}
+
+}  // namespace
+
+CaptureView::CaptureView(QWidget* parent) : QWidget(parent) {
+  setObjectName(QStringLiteral("CaptureView"));
+  auto* layout = new QHBoxLayout(this);
+
+  auto* left = new QVBoxLayout();
+  auto* planLabel = new QLabel(tr("<b>Trials</b>"), this);
+  left->addWidget(planLabel);
+  m_list = new QListWidget(this);
+  m_list->setObjectName(QStringLiteral("captureSteps"));
+  m_list->setSelectionMode(QAbstractItemView::NoSelection);
+  m_list->setFocusPolicy(Qt::NoFocus);
+  m_list->setMinimumWidth(230);
+  left->addWidget(m_list, 1);
+  m_progress = new QProgressBar(this);
+  m_progress->setFormat(tr("%v of %m accepted"));
+  left->addWidget(m_progress);
+  layout->addLayout(left, 1);
+
+  auto* right = new QVBoxLayout();
+  m_title = new QLabel(this);
+  QFont big = m_title->font();
+  big.setPointSizeF(big.pointSizeF() * 1.6);
+  big.setBold(true);
+  m_title->setFont(big);
+  right->addWidget(m_title);
+  m_instruction = new QLabel(this);
+  m_instruction->setWordWrap(true);
+  QFont medium = m_instruction->font();
+  medium.setPointSizeF(medium.pointSizeF() * 1.2);
+  m_instruction->setFont(medium);
+  right->addWidget(m_instruction);
+  m_state = new QLabel(this);
+  m_state->setObjectName(QStringLiteral("captureState"));
+  m_state->setFont(medium);
+  m_state->setMinimumHeight(40);
+  right->addWidget(m_state);
+
+  auto* buttons = new QHBoxLayout();
+  m_begin = new QPushButton(tr("&Begin capture"), this);
+  m_start = new QPushButton(tr("Start &now"), this);
+  m_start->setToolTip(tr("Start the trial without waiting for the movement trigger"));
+  m_stop = new QPushButton(tr("S&top now"), this);
+  m_stop->setToolTip(tr("End the trial without waiting for the foot to rest"));
+  for (QPushButton* b : {m_begin, m_start, m_stop}) buttons->addWidget(b);
+  buttons->addStretch(1);
+  right->addLayout(buttons);
+
+  auto* qualityBox = new QGroupBox(tr("Trial quality"), this);
+  auto* form = new QFormLayout(qualityBox);
+  m_samples = new QLabel(qualityBox);
+  m_range = new QLabel(qualityBox);
+  m_residual = new QLabel(qualityBox);
+  m_other = new QLabel(qualityBox);
+  m_note = new QLabel(qualityBox);
+  m_note->setWordWrap(true);
+  form->addRow(tr("Samples:"), m_samples);
+  form->addRow(tr("Range covered:"), m_range);
+  form->addRow(tr("Pose residual:"), m_residual);
+  form->addRow(tr("Other joint moved:"), m_other);
+  form->addRow(QString(), m_note);
+  right->addWidget(qualityBox);
+
+  auto* review = new QHBoxLayout();
+  m_accept = new QPushButton(tr("&Accept trial"), this);
+  m_accept->setObjectName(QStringLiteral("acceptTrial"));
+  m_redo = new QPushButton(tr("&Redo trial"), this);
+  m_redo->setObjectName(QStringLiteral("redoTrial"));
+  review->addWidget(m_accept);
+  review->addWidget(m_redo);
+  review->addStretch(1);
+  right->addLayout(review);
+  right->addStretch(1);
+  layout->addLayout(right, 2);
+
+  connect(m_begin, &QPushButton::clicked, this, &CaptureView::begin);
+  connect(m_start, &QPushButton::clicked, this, &CaptureView::manualStartRequested);
+  connect(m_stop, &QPushButton::clicked, this, &CaptureView::manualStopRequested);
+  connect(m_accept, &QPushButton::clicked, this, &CaptureView::accept);
+  connect(m_redo, &QPushButton::clicked, this, &CaptureView::redo);
+  setPlan(1, 2);
+}
+
+QString CaptureView::kindName(TrialKind kind) {
+  switch (kind) {
+    case TrialKind::Neutral:
+      return tr("Neutral");
+    case TrialKind::Flexion:
+      return tr("Flexion");
+    case TrialKind::Inversion:
+      return tr("Inversion");
+  }
+  return {};
+}
+
+QString CaptureView::instruction(TrialKind kind) {
+  switch (kind) {
+    case TrialKind::Neutral:
+      return tr("Place the foot at rest in the neutral position and keep it still.");
+    case TrialKind::Flexion:
+      return tr(
+          "Move the foot slowly up and down (dorsiflexion and plantarflexion) through the "
+          "whole comfortable range, then let it rest.");
+    case TrialKind::Inversion:
+      return tr(
+          "Turn the sole slowly inwards and outwards (inversion and eversion) through the "
+          "whole comfortable range, then let it rest.");
+  }
+  return {};
+}
+
+void CaptureView::setPlan(int neutral, int perKind) {
+  m_steps.clear();
+  for (int i = 1; i <= neutral; ++i) m_steps.push_back({TrialKind::Neutral, i, StepState::Pending});
+  for (int i = 1; i <= perKind; ++i) m_steps.push_back({TrialKind::Flexion, i, StepState::Pending});
+  for (int i = 1; i <= perKind; ++i) {
+    m_steps.push_back({TrialKind::Inversion, i, StepState::Pending});
+  }
+  m_current = -1;
+  m_hasQuality = false;
+  refresh();
+}
+
+int CaptureView::acceptedCount() const {
+  int n = 0;
+  for (const Step& s : m_steps) n += s.state == StepState::Accepted ? 1 : 0;
+  return n;
+}
+
+void CaptureView::begin() {
+  m_current = 0;
+  while (m_current < static_cast<int>(m_steps.size()) &&
+         m_steps[m_current].state == StepState::Accepted) {
+    ++m_current;
+  }
+  arm();
+}
+
+void CaptureView::arm() {
+  m_hasQuality = false;
+  if (finished()) {
+    refresh();
+    emit captureFinished();
+    return;
+  }
+  m_steps[m_current].state = StepState::Waiting;
+  refresh();
+  emit armRequested(m_current, m_steps[m_current].kind);
+}
+
+void CaptureView::trialStarted() {
+  if (m_current < 0 || finished()) return;
+  m_steps[m_current].state = StepState::Recording;
+  m_samples->setText(QStringLiteral("0"));
+  refresh();
+}
+
+void CaptureView::setRecordingProgress(int samples, double seconds) {
+  if (m_current < 0 || finished() || m_steps[m_current].state != StepState::Recording) return;
+  m_state->setText(
+      tr("● Recording… %1 samples, %2 s").arg(samples).arg(QLocale().toString(seconds, 'f', 1)));
+}
+
+void CaptureView::trialFinished(const TrialQuality& quality) {
+  if (m_current < 0 || finished()) return;
+  m_quality = quality;
+  m_hasQuality = true;
+  m_steps[m_current].state = StepState::Review;
+  refresh();
+}
+
+void CaptureView::accept() {
+  if (m_current < 0 || finished() || m_steps[m_current].state != StepState::Review) return;
+  m_steps[m_current].state = StepState::Accepted;
+  emit acceptRequested(m_current);
+  ++m_current;
+  arm();
+}
+
+void CaptureView::redo() {
+  if (m_current < 0 || finished() || m_steps[m_current].state != StepState::Review) return;
+  emit redoRequested(m_current);
+  arm();
+}
+
+void CaptureView::interrupt(const QString& reason) {
+  if (m_current < 0 || finished()) return;
+  m_note->setText(reason);
+  arm();
+}
+
+void CaptureView::refresh() {
+  m_list->clear();
+  for (std::size_t i = 0; i < m_steps.size(); ++i) {
+    const Step& s = m_steps[i];
+    QString mark;
+    switch (s.state) {
+      case StepState::Pending:
+        mark = QStringLiteral("○");
+        break;
+      case StepState::Waiting:
+      case StepState::Recording:
+      case StepState::Review:
+        mark = QStringLiteral("▶");
+        break;
+      case StepState::Accepted:
+        mark = QStringLiteral("✔");
+        break;
+    }
+    auto* item =
+        new QListWidgetItem(tr("%1  %2 %3").arg(mark, kindName(s.kind)).arg(s.repetition), m_list);
+    if (static_cast<int>(i) == m_current) {
+      QFont f = item->font();
+      f.setBold(true);
+      item->setFont(f);
+    }
+  }
+  m_progress->setRange(0, static_cast<int>(m_steps.size()));
+  m_progress->setValue(acceptedCount());
+
+  const bool running = m_current >= 0 && !finished();
+  const StepState state = running ? m_steps[m_current].state : StepState::Pending;
+  if (m_current < 0) {
+    m_title->setText(tr("Guided capture"));
+    m_instruction->setText(
+        tr("Check the patient, the side and the calibration above, then "
+           "begin. Each trial starts when the foot moves and ends when it "
+           "rests."));
+    m_state->clear();
+  } else if (finished()) {
+    m_title->setText(tr("Capture complete"));
+    m_instruction->setText(tr("All trials are stored. Analyse the session to see the axes."));
+    m_state->clear();
+  } else {
+    const Step& s = m_steps[m_current];
+    m_title->setText(
+        tr("%1 trial %2 of %3").arg(kindName(s.kind)).arg(m_current + 1).arg(m_steps.size()));
+    m_instruction->setText(instruction(s.kind));
+    switch (state) {
+      case StepState::Waiting:
+        m_state->setText(tr("Waiting for the movement to start…"));
+        m_state->setStyleSheet(QStringLiteral("color: #1565c0;"));
+        break;
+      case StepState::Recording:
+        m_state->setText(tr("● Recording…"));
+        m_state->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
+        break;
+      case StepState::Review:
+        m_state->setText(tr("Trial finished: check its quality, then accept or redo it."));
+        m_state->setStyleSheet(QStringLiteral("color: #000000;"));
+        break;
+      default:
+        break;
+    }
+  }
+  m_begin->setText(m_current < 0 ? tr("&Begin capture") : tr("&Restart from first open trial"));
+  m_begin->setEnabled(!running || state == StepState::Waiting);
+  m_start->setEnabled(running && state == StepState::Waiting);
+  m_stop->setEnabled(running && state == StepState::Recording);
+  m_accept->setEnabled(running && state == StepState::Review);
+  m_redo->setEnabled(running && state == StepState::Review);
+
+  if (m_hasQuality) {
+    const TrialQuality& q = m_quality;
+    const QLocale l;
+    setVerdict(m_samples, tr("%1 (at least %2)").arg(q.samples).arg(q.minSamples),
+               q.samples >= q.minSamples);
+    if (q.kind == TrialKind::Neutral) {
+      m_range->setText(tr("— (foot at rest)"));
+      m_range->setStyleSheet({});
+    } else {
+      setVerdict(
+          m_range,
+          tr("%1° (at least %2°)")
+              .arg(l.toString(q.rangeCovered_deg, 'f', 1), l.toString(q.minRange_deg, 'f', 0)),
+          q.rangeCovered_deg >= q.minRange_deg);
+    }
+    setVerdict(m_residual,
+               tr("%1 mm RMS (at most %2 mm)")
+                   .arg(l.toString(q.residual_mm, 'f', 2), l.toString(q.maxResidual_mm, 'f', 1)),
+               q.residual_mm <= q.maxResidual_mm);
+    setVerdict(m_other,
+               tr("%1° (at most %2°)")
+                   .arg(l.toString(q.otherJointMoved_deg, 'f', 1),
+                        l.toString(q.maxOtherJoint_deg, 'f', 0)),
+               q.otherJointMoved_deg <= q.maxOtherJoint_deg);
+    m_note->setText(q.note);
+  } else if (state != StepState::Recording) {
+    for (QLabel* l : {m_samples, m_range, m_residual, m_other}) {
+      l->setText(QStringLiteral("—"));
+      l->setStyleSheet({});
+    }
+  }
+}
+
+}  // namespace turmell::ui

@@ -1,0 +1,144 @@
+#include "turmell/ui/ManifoldChart.h"
+
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QLocale>
+#include <QMouseEvent>
+#include <QScatterSeries>
+#include <QValueAxis>
+#include <algorithm>
+#include <cmath>
+
+#include "turmell/ui/CaptureView.h"
+
+namespace turmell::ui {
+
+ManifoldChart::ManifoldChart(QWidget* parent) : QChartView(new QChart(), parent) {
+  setObjectName(QStringLiteral("ManifoldChart"));
+  setRenderHint(QPainter::Antialiasing, true);
+  setToolTip(tr("Click two points for the geodesic between them"));
+  QChart* c = chart();
+  c->setAnimationOptions(QChart::NoAnimation);
+  c->setTitle(tr("Manifold chart: click two points for the geodesic"));
+  c->legend()->setAlignment(Qt::AlignBottom);
+  m_x = new QValueAxis(c);
+  m_x->setTitleText(tr("θ1, talocrural (°)  — dorsiflexion +"));
+  m_y = new QValueAxis(c);
+  m_y->setTitleText(tr("θ2, subtalar (°)  — inversion +"));
+  c->addAxis(m_x, Qt::AlignBottom);
+  c->addAxis(m_y, Qt::AlignLeft);
+
+  m_outline = new QLineSeries(c);
+  m_outline->setName(tr("range of motion"));
+  QPen outlinePen(QColor(0x33, 0x33, 0x33));
+  outlinePen.setWidth(2);
+  m_outline->setPen(outlinePen);
+  c->addSeries(m_outline);
+  m_outline->attachAxis(m_x);
+  m_outline->attachAxis(m_y);
+
+  m_geodesic = new QLineSeries(c);
+  m_geodesic->setName(tr("geodesic"));
+  QPen geodesicPen(QColor(0xe0, 0x1b, 0x24));
+  geodesicPen.setWidth(3);
+  m_geodesic->setPen(geodesicPen);
+  c->addSeries(m_geodesic);
+  m_geodesic->attachAxis(m_x);
+  m_geodesic->attachAxis(m_y);
+
+  m_pickSeries = new QScatterSeries(c);
+  m_pickSeries->setName(tr("picked"));
+  m_pickSeries->setMarkerSize(11);
+  m_pickSeries->setColor(QColor(0xe0, 0x1b, 0x24));
+  c->addSeries(m_pickSeries);
+  m_pickSeries->attachAxis(m_x);
+  m_pickSeries->attachAxis(m_y);
+  fitAxes();
+}
+
+int ManifoldChart::trajectorySeries() const { return static_cast<int>(m_trajectories.size()); }
+
+void ManifoldChart::setData(const ManifoldChartData& data) {
+  m_data = data;
+  QVector<QPointF> outline = data.romOutline_deg;
+  if (!outline.isEmpty()) outline.append(outline.first());  // closed
+  m_outline->replace(outline);
+  for (QLineSeries* s : m_trajectories) {
+    chart()->removeSeries(s);
+    delete s;
+  }
+  m_trajectories.clear();
+  const QColor colours[3] = {QColor(0x44, 0x44, 0x44), QColor(0x1f, 0x77, 0xb4),
+                             QColor(0x2c, 0xa0, 0x2c)};
+  bool named[3] = {false, false, false};
+  for (const ChartTrajectory& t : data.trajectories) {
+    auto* s = new QLineSeries(chart());
+    const int k = static_cast<int>(t.kind);
+    s->setName(tr("%1 trials").arg(CaptureView::kindName(t.kind).toLower()));
+    s->setColor(colours[k]);
+    s->replace(t.theta_deg);
+    chart()->addSeries(s);
+    s->attachAxis(m_x);
+    s->attachAxis(m_y);
+    for (QLegendMarker* m : chart()->legend()->markers(s)) m->setVisible(!named[k]);
+    named[k] = true;
+    m_trajectories.append(s);
+  }
+  fitAxes();
+}
+
+void ManifoldChart::fitAxes() {
+  double lo_x = -10, hi_x = 10, lo_y = -10, hi_y = 10;
+  auto extend = [&](const QPointF& p) {
+    lo_x = std::min(lo_x, p.x());
+    hi_x = std::max(hi_x, p.x());
+    lo_y = std::min(lo_y, p.y());
+    hi_y = std::max(hi_y, p.y());
+  };
+  for (const QPointF& p : m_data.romOutline_deg) extend(p);
+  for (const auto& t : m_data.trajectories) {
+    for (const QPointF& p : t.theta_deg) extend(p);
+  }
+  auto roundOut = [](double v, bool up) {
+    return up ? std::ceil(v / 5.0) * 5.0 : std::floor(v / 5.0) * 5.0;
+  };
+  m_x->setRange(roundOut(lo_x - 2, false), roundOut(hi_x + 2, true));
+  m_y->setRange(roundOut(lo_y - 2, false), roundOut(hi_y + 2, true));
+  m_x->setTickInterval(5);
+  m_y->setTickInterval(5);
+  m_x->setLabelFormat(QStringLiteral("%.0f"));
+  m_y->setLabelFormat(QStringLiteral("%.0f"));
+}
+
+void ManifoldChart::pick(const QPointF& theta_deg) {
+  if (m_picks.size() >= 2) clearPicks();
+  m_picks.append(theta_deg);
+  m_pickSeries->replace(m_picks);
+  if (m_picks.size() == 2) emit geodesicRequested(m_picks[0], m_picks[1]);
+}
+
+void ManifoldChart::clearPicks() {
+  m_picks.clear();
+  m_length_mm.reset();
+  m_pickSeries->clear();
+  m_geodesic->clear();
+  chart()->setTitle(tr("Manifold chart: click two points for the geodesic"));
+}
+
+void ManifoldChart::setGeodesic(const QVector<QPointF>& path_deg, double length_mm) {
+  m_geodesic->replace(path_deg);
+  m_length_mm = length_mm;
+  chart()->setTitle(
+      tr("Geodesic length on the PM surface: %1 mm").arg(QLocale().toString(length_mm, 'f', 1)));
+}
+
+void ManifoldChart::mousePressEvent(QMouseEvent* event) {
+  if (event->button() == Qt::LeftButton && chart()->plotArea().contains(event->position())) {
+    pick(chart()->mapToValue(event->position()));
+    event->accept();
+    return;
+  }
+  QChartView::mousePressEvent(event);
+}
+
+}  // namespace turmell::ui
