@@ -11,6 +11,7 @@ add_executable(turmell-cli
   SimulateCommand.cpp
   DecodeCommand.cpp
   RecordCommand.cpp
+  CaptureCommand.cpp
   DbCommand.cpp
   ExportCommand.cpp)
 turmell_target_settings(turmell-cli)

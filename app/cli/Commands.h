@@ -14,6 +14,7 @@ int runRecord(const QStringList& arguments);
 int runDevice(const QStringList& arguments);
 int runTrilaterate(const QStringList& arguments);
 int runFit(const QStringList& arguments);
+int runCapture(const QStringList& arguments);
 int runDb(const QStringList& arguments);
 int runExport(const QStringList& arguments);
 

@@ -32,6 +32,8 @@ const std::vector<Subcommand>& subcommands() {
       {"record", "record a serial device's raw bytes with host timestamps", turmell::cli::runRecord},
       {"decode", "decode a byte stream or recording: frame counters or samples",
        turmell::cli::runDecode},
+      {"capture", "capture a trial (simulated or serial device) into the records database",
+       turmell::cli::runCapture},
       {"db", "check, back up or restore a clinical records database", turmell::cli::runDb},
       {"export", "a stored session's poses (fit input) or raw frames as CSV",
        turmell::cli::runExport},

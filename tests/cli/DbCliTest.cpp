@@ -3,6 +3,7 @@
 #include <QDateTime>
 #include <QFile>
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QSqlQuery>
 #include <QTemporaryDir>
 
@@ -209,6 +210,56 @@ TEST(ExportCli, BadArgumentsAreNamed) {
   EXPECT_EQ(
       runCli({"export", "--database", f.path, "--session", "abc", "--poses", "x.csv"}).exitCode, 2);
   EXPECT_EQ(runCli({"export", "--database", f.path, "--session", "1"}).exitCode, 2);
+}
+
+TEST(CaptureCli, SimulatedTrialIsStoredAsItArrives) {
+  QTemporaryDir dir;
+  const QString db = dir.filePath("capture.sqlite");
+  const CliResult r = runCli({"capture", "--simulate", "--database", db, "--patient", "Pau Riera",
+                              "--side", "right", "--trial", "flexion", "--seconds", "2"});
+  ASSERT_EQ(r.exitCode, 0) << r.errLine().toStdString();
+  const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+  EXPECT_EQ(o.value("status").toString(), "complete");
+  const qint64 samples = o.value("samples").toInteger();
+  EXPECT_GT(samples, 100) << "2 s at the simulator's rate";
+  EXPECT_EQ(o.value("samples_lost").toInteger(), 0);
+
+  // A second capture reuses the patient and today's session.
+  const CliResult again =
+      runCli({"capture", "--simulate", "--database", db, "--patient", "Pau Riera", "--side",
+              "right", "--trial", "neutral", "--seconds", "1"});
+  ASSERT_EQ(again.exitCode, 0) << again.errLine().toStdString();
+  const QJsonObject o2 = QJsonDocument::fromJson(again.out).object();
+  EXPECT_EQ(o2.value("session").toInteger(), o.value("session").toInteger());
+  EXPECT_EQ(o2.value("patient").toInteger(), o.value("patient").toInteger());
+
+  const CliResult check = runCli({"db", "check", "--database", db, "--json"});
+  ASSERT_EQ(check.exitCode, 0) << check.errLine().toStdString();
+  const QJsonArray trials = check.json().value("trials").toArray();
+  ASSERT_EQ(trials.size(), 2);
+  EXPECT_EQ(trials.at(0).toObject().value("samples").toInteger(), samples);
+  EXPECT_EQ(trials.at(0).toObject().value("kind").toString(), "flexion");
+
+  auto opened = Database::open(DatabaseConfig::sqlite(db));
+  ASSERT_TRUE(opened);
+  const auto stored = ClinicalRecords(*opened).samples(o.value("trial").toInteger());
+  ASSERT_EQ(qint64(stored.size()), samples);
+  EXPECT_FALSE(stored.front().rawFrame.isEmpty());
+  for (std::size_t i = 1; i < stored.size(); ++i)
+    EXPECT_GT(stored[i].deviceSequence, stored[i - 1].deviceSequence);
+}
+
+TEST(CaptureCli, UsageErrorsAreNamed) {
+  EXPECT_EQ(runCli({"capture", "--patient", "x", "--trial", "flexion", "--seconds", "1"}).exitCode,
+            2);
+  const CliResult kind =
+      runCli({"capture", "--simulate", "--patient", "x", "--trial", "jump", "--seconds", "1"});
+  EXPECT_EQ(kind.exitCode, 2);
+  EXPECT_TRUE(kind.errLine().contains("jump"));
+  EXPECT_EQ(
+      runCli({"capture", "--simulate", "--patient", "x", "--trial", "flexion", "--seconds", "-1"})
+          .exitCode,
+      2);
 }
 
 }  // namespace

@@ -1,0 +1,247 @@
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QEventLoop>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLoggingCategory>
+#include <QTimer>
+#include <memory>
+
+#include "CliCommon.h"
+#include "Commands.h"
+#include "turmell/acquisition/DeviceLink.h"
+#include "turmell/acquisition/SerialTransport.h"
+#include "turmell/acquisition/SimulatedTransport.h"
+#include "turmell/storage/CaptureWriter.h"
+#include "turmell/storage/ClinicalRecords.h"
+
+namespace turmell::cli {
+namespace {
+
+constexpr double kStandardGravity_mps2 = 9.80665;
+
+storage::RawSample toRecord(const acquisition::Sample& s) {
+  storage::RawSample r;
+  r.deviceSequence = static_cast<qint64>(s.frameNumber);
+  r.deviceTime_us = static_cast<qint64>(s.deviceTime_us);
+  r.hostTime_ms = s.hostTime_us / 1000;
+  for (std::size_t i = 0; i < r.counts.size() && i < s.rawCounts.size(); ++i)
+    r.counts[i] = s.rawCounts[i];
+  r.imu1Accel_mps2 = s.accel_g[0] * kStandardGravity_mps2;
+  r.imu2Accel_mps2 = s.accel_g[1] * kStandardGravity_mps2;
+  r.imu1Gyro_dps = s.gyro_dps[0];
+  r.imu2Gyro_dps = s.gyro_dps[1];
+  r.rawFrame = QByteArray(reinterpret_cast<const char*>(s.rawFrame.data()),
+                          static_cast<qsizetype>(s.rawFrame.size()));
+  return r;
+}
+
+storage::PoseRecord toPose(const acquisition::Sample& s) {
+  storage::PoseRecord p;
+  p.deviceSequence = static_cast<qint64>(s.frameNumber);
+  p.hostTime_ms = s.hostTime_us / 1000;
+  p.A_mm = s.vertices_base.A;
+  p.B_mm = s.vertices_base.B;
+  p.C_mm = s.vertices_base.C;
+  p.frame = QStringLiteral("base");
+  p.status = s.poseOk ? storage::PoseStatus::Ok : storage::PoseStatus::NoSolution;
+  p.rms_mm = s.fit_mm;
+  return p;
+}
+
+}  // namespace
+
+int runCapture(const QStringList& arguments) {
+  const QString command = QStringLiteral("capture");
+  QLoggingCategory::setFilterRules(
+      QStringLiteral("turmell.storage.info=false\nturmell.storage.warning=false\n"
+                     "turmell.acquisition.info=false"));
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral(
+      "Captures one trial from the simulated device (real time) or a serial Turmell-Meter and "
+      "stores its raw samples and poses as they arrive. The patient (found by identifier or "
+      "name, else created with NAME as both) and today's session for the side are created if "
+      "needed. Prints the trial's id and counts as JSON."));
+  const QCommandLineOption simulate(QStringLiteral("simulate"),
+                                    QStringLiteral("Use the built-in simulated device."));
+  const QCommandLineOption port(
+      QStringLiteral("port"), QStringLiteral("Serial port of the device."), QStringLiteral("DEV"));
+  const QCommandLineOption database(QStringLiteral("database"),
+                                    QStringLiteral("SQLite file or postgresql:... settings."),
+                                    QStringLiteral("DB"));
+  const QCommandLineOption patient(QStringLiteral("patient"),
+                                   QStringLiteral("Patient identifier or name."),
+                                   QStringLiteral("NAME"));
+  const QCommandLineOption side(QStringLiteral("side"), QStringLiteral("left (default) or right."),
+                                QStringLiteral("SIDE"), QStringLiteral("left"));
+  const QCommandLineOption trial(QStringLiteral("trial"),
+                                 QStringLiteral("neutral, flexion or inversion."),
+                                 QStringLiteral("KIND"));
+  const QCommandLineOption seconds(QStringLiteral("seconds"),
+                                   QStringLiteral("How long to capture."), QStringLiteral("N"));
+  const QCommandLineOption examiner(QStringLiteral("examiner"),
+                                    QStringLiteral("Who captures (for the audit log)."),
+                                    QStringLiteral("NAME"));
+  parser.addOptions({simulate, port, database, patient, side, trial, seconds, examiner});
+  if (auto exit = parseOrExit(parser, arguments, command)) return *exit;
+
+  if (parser.isSet(simulate) == parser.isSet(port)) {
+    printError(command, QStringLiteral("give exactly one of --simulate and --port DEV"));
+    return kExitUsage;
+  }
+  for (const QCommandLineOption* o : {&patient, &trial, &seconds}) {
+    if (!parser.isSet(*o)) {
+      printError(command, QStringLiteral("--%1 is required").arg(o->names().first()));
+      return kExitUsage;
+    }
+  }
+  const auto kind = storage::trialKindFromString(parser.value(trial));
+  if (!kind) {
+    printError(command, QStringLiteral("--trial \"%1\" is not neutral, flexion or inversion")
+                            .arg(parser.value(trial)));
+    return kExitUsage;
+  }
+  const auto sideValue = storage::sideFromString(parser.value(side));
+  if (!sideValue) {
+    printError(command,
+               QStringLiteral("--side \"%1\" is not left or right").arg(parser.value(side)));
+    return kExitUsage;
+  }
+  const auto duration = parseNumber(parser.value(seconds));
+  if (!duration || *duration <= 0 || *duration > 3600) {
+    printError(command, QStringLiteral("--seconds \"%1\" is not a duration in (0, 3600] s")
+                            .arg(parser.value(seconds)));
+    return kExitUsage;
+  }
+  QString error;
+  auto config = storage::DatabaseConfig::fromString(
+      parser.isSet(database) ? parser.value(database)
+                             : storage::DatabaseConfig::defaultSqlitePath(),
+      &error);
+  if (!config) {
+    printError(command, QStringLiteral("--database: %1").arg(error));
+    return kExitUsage;
+  }
+  config->actor =
+      parser.isSet(examiner) ? parser.value(examiner) : QStringLiteral("turmell-cli capture");
+  storage::OpenReport report;
+  auto db = storage::Database::open(*config, &report);
+  if (!db) {
+    printError(command, report.message);
+    return kExitDataError;
+  }
+  storage::ClinicalRecords records(*db);
+
+  // Patient, device, today's session.
+  const QString who = parser.value(patient).trimmed();
+  std::optional<storage::Patient> p = records.patientByIdentifier(who);
+  if (!p)
+    for (const storage::Patient& candidate : records.patients(who))
+      if (candidate.name == who) p = candidate;
+  if (!p) {
+    storage::Patient fresh;
+    fresh.identifier = who;
+    fresh.name = who;
+    const storage::WriteResult w = records.addPatient(fresh);
+    if (!w) {
+      printError(command, w.error);
+      return kExitDataError;
+    }
+    p = records.patient(w.id);
+  }
+  const QString serial = parser.isSet(simulate) ? QStringLiteral("SIMULATED") : parser.value(port);
+  const storage::WriteResult device = records.ensureDevice(serial);
+  std::optional<qint64> examinerId;
+  if (parser.isSet(examiner)) examinerId = records.ensureExaminer(parser.value(examiner)).id;
+  qint64 sessionId = 0;
+  const QDate today = QDateTime::currentDateTimeUtc().date();
+  for (const storage::Session& s : records.sessionsOfPatient(p->id))
+    if (s.side == *sideValue && s.startedAt.date() == today) {
+      sessionId = s.id;
+      break;
+    }
+  if (!sessionId) {
+    storage::Session s;
+    s.patientId = p->id;
+    s.side = *sideValue;
+    s.startedAt = QDateTime::currentDateTimeUtc();
+    s.examinerId = examinerId;
+    if (device) s.deviceId = device.id;
+    const storage::WriteResult w = records.addSession(s);
+    if (!w) {
+      printError(command, w.error);
+      return kExitDataError;
+    }
+    sessionId = w.id;
+  }
+  const storage::WriteResult t =
+      records.beginTrial(sessionId, *kind, QDateTime::currentMSecsSinceEpoch());
+  if (!t) {
+    printError(command, t.error);
+    return kExitDataError;
+  }
+
+  // The device link.
+  const device::DeviceProfile profile = device::defaultDeviceProfile();
+  acquisition::PipelineOptions pipeline;
+  pipeline.keepRawFrames = true;
+  acquisition::DeviceLink link(profile, pipeline);
+  std::unique_ptr<acquisition::Transport> transport;
+  if (parser.isSet(simulate)) {
+    acquisition::SimulatorOptions o;
+    o.trial = *kind == storage::TrialKind::Flexion     ? acquisition::TrialKind::Flexion
+              : *kind == storage::TrialKind::Inversion ? acquisition::TrialKind::Inversion
+                                                       : acquisition::TrialKind::Neutral;
+    o.scriptSeconds = *duration;
+    o.profile = profile;
+    o.seed = static_cast<std::uint64_t>(QDateTime::currentMSecsSinceEpoch());
+    transport = std::make_unique<acquisition::SimulatedTransport>(o);
+  } else {
+    acquisition::SerialOptions o;
+    o.portPath = parser.value(port);
+    transport = std::make_unique<acquisition::SerialTransport>(o);
+  }
+
+  storage::CaptureWriter writer(*config, t.id);
+  QEventLoop loop;
+  QString failure;
+  QObject::connect(&writer, &storage::CaptureWriter::failed, &loop, [&](const QString& m) {
+    failure = m;
+    loop.quit();
+  });
+  QObject::connect(
+      transport.get(), &acquisition::Transport::errorOccurred, &loop,
+      [&](const QString& m) { printError(command, QStringLiteral("device: %1").arg(m)); });
+  QObject::connect(&link, &acquisition::DeviceLink::sampleReady, &loop,
+                   [&](const acquisition::Sample& s) {
+                     writer.push(toRecord(s));
+                     writer.push(toPose(s));
+                   });
+  link.setTransport(transport.get());
+  transport->open();
+  link.startStreaming();
+  QTimer::singleShot(static_cast<int>(*duration * 1000.0), &loop, &QEventLoop::quit);
+  loop.exec();
+  link.stopStreaming();
+  link.setTransport(nullptr);
+  transport->close();
+
+  const storage::CaptureSummary summary = writer.finish(
+      failure.isEmpty() ? storage::TrialStatus::Complete : storage::TrialStatus::Interrupted);
+  const QJsonObject out{{QStringLiteral("trial"), t.id},
+                        {QStringLiteral("session"), sessionId},
+                        {QStringLiteral("patient"), p->id},
+                        {QStringLiteral("status"), storage::toString(summary.finalStatus)},
+                        {QStringLiteral("samples"), summary.samplesStored},
+                        {QStringLiteral("poses"), summary.posesStored},
+                        {QStringLiteral("samples_lost"), summary.samplesLost}};
+  printOut(QJsonDocument(out).toJson(QJsonDocument::Compact) + '\n');
+  if (!summary.error.isEmpty()) {
+    printError(command, summary.error);
+    return kExitDataError;
+  }
+  return kExitOk;
+}
+
+}  // namespace turmell::cli
