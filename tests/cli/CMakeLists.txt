@@ -1,6 +1,8 @@
 # Runs the real turmell-cli executable as a user would, through QProcess.
 turmell_add_test(cli_tests SOURCES CliRunner.h FkCliTest.cpp WorkspaceCliTest.cpp
   FitCliTest.cpp
+  DeviceCliTest.cpp
+  TrilaterateCliTest.cpp
   LIBS Turmell::core)
 add_dependencies(cli_tests turmell-cli)
 

@@ -3,5 +3,8 @@ turmell_add_test(device_tests
     DeviceProfileTest.cpp
     EwmaTest.cpp
     TrilaterationTest.cpp
+    PoseEstimatorTest.cpp
+    ConditioningTest.cpp
+    Table4Test.cpp
     DeviceTestUtil.h
   LIBS Turmell::core)

@@ -1,3 +1,4 @@
 #include "DeviceLog.h"
 
-Q_LOGGING_CATEGORY(lcDevice, "turmell.device")
+// Debug and info messages are off unless QT_LOGGING_RULES="turmell.device.debug=true".
+Q_LOGGING_CATEGORY(lcDevice, "turmell.device", QtWarningMsg)

@@ -354,7 +354,7 @@ std::variant<DeviceProfile, QString> loadDeviceProfile(const QString& path) {
     return QStringLiteral("cannot read device profile %1: %2").arg(path, file.errorString());
   auto result = parseDeviceProfile(file.readAll());
   if (auto* message = std::get_if<QString>(&result)) {
-    qCWarning(lcDevice) << "device profile" << path << "rejected:" << *message;
+    qCDebug(lcDevice) << "device profile" << path << "rejected:" << *message;
     return QStringLiteral("device profile %1: %2").arg(path, *message);
   }
   return result;

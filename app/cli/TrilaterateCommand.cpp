@@ -1,0 +1,263 @@
+#include <QFile>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "CliCommon.h"
+#include "Commands.h"
+#include "turmell/device/DeviceProfile.h"
+#include "turmell/device/Ewma.h"
+#include "turmell/device/PoseEstimator.h"
+#include "turmell/device/Trilateration.h"
+
+namespace turmell::cli {
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
+  return s;
+}
+
+// Splits one CSV line at commas (no quoting: the input is numeric).
+void splitFields(std::string_view line, std::vector<std::string_view>& fields) {
+  fields.clear();
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    if (comma == std::string_view::npos) {
+      fields.push_back(trim(line.substr(start)));
+      return;
+    }
+    fields.push_back(trim(line.substr(start, comma - start)));
+    start = comma + 1;
+  }
+}
+
+bool parseDouble(std::string_view s, double& value) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  return ec == std::errc() && end == s.data() + s.size() && !s.empty();
+}
+
+void appendNumber(std::string& out, double value) {
+  char buffer[64];
+  const auto [end, ec] =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, 6);
+  if (ec == std::errc()) out.append(buffer, end);
+}
+
+void appendRow(std::string& out, const kinematics::PlatformPoints* v, std::string_view status,
+               double rms_mm) {
+  if (v) {
+    for (const Eigen::Vector3d* p : {&v->A, &v->B, &v->C}) {
+      for (int k = 0; k < 3; ++k) {
+        appendNumber(out, (*p)[k]);
+        out.push_back(',');
+      }
+    }
+  } else {
+    out.append(",,,,,,,,,");
+  }
+  out.append(status);
+  out.push_back(',');
+  if (v) appendNumber(out, rms_mm);
+  out.push_back('\n');
+}
+
+}  // namespace
+
+int runTrilaterate(const QStringList& arguments) {
+  const QString command = QStringLiteral("trilaterate");
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral(
+      "Platform vertices from the seven wire lengths, one output row per input row.\n"
+      "Input: CSV whose header names the seven sensor ids of the device profile (any order; "
+      "other columns are ignored), lengths in mm or raw ADC counts with --counts.\n"
+      "Output (stdout): A_x,A_y,A_z,B_x,B_y,B_z,C_x,C_y,C_z,status,rms_mm in the base frame, mm. "
+      "status is ok or a word saying why the row was not solved (its coordinates are then "
+      "empty): malformed, non_finite, out_of_range, no_intersection_<vertex>, "
+      "degenerate_<vertex>, above_base_<vertex>, no_convergence. rms_mm: for lsq the RMS of the "
+      "seven wire residuals; for analytic, which fits every wire exactly, the mismatch of the "
+      "one platform side it does not impose (|B-C| minus its length)."));
+  const QCommandLineOption deviceOption(QStringLiteral("device"),
+                                        QStringLiteral("Device profile JSON (default: the "
+                                                       "built-in prototype)."),
+                                        QStringLiteral("FILE"));
+  const QCommandLineOption method(QStringLiteral("method"),
+                                  QStringLiteral("analytic (default) or lsq."),
+                                  QStringLiteral("METHOD"));
+  const QCommandLineOption counts(QStringLiteral("counts"),
+                                  QStringLiteral("Input columns are raw ADC counts (eq. 41 "
+                                                 "converts them with the profile's calibration)."));
+  const QCommandLineOption ewma(QStringLiteral("ewma"),
+                                QStringLiteral("With --counts: filter each channel with this "
+                                               "EWMA α in (0, 1] first, as the firmware does."),
+                                QStringLiteral("ALPHA"));
+  const QCommandLineOption input(QStringLiteral("input"),
+                                 QStringLiteral("Input CSV file, or - for standard input."),
+                                 QStringLiteral("FILE"));
+  parser.addOptions({deviceOption, method, counts, ewma, input});
+  if (auto exit = parseOrExit(parser, arguments, command)) return *exit;
+  if (!parser.positionalArguments().isEmpty()) {
+    printError(
+        command,
+        QStringLiteral("unexpected argument \"%1\"").arg(parser.positionalArguments().first()));
+    return kExitUsage;
+  }
+  if (!parser.isSet(input)) {
+    printError(command, QStringLiteral("--input FILE is required"));
+    return kExitUsage;
+  }
+  const QString methodName =
+      parser.isSet(method) ? parser.value(method) : QStringLiteral("analytic");
+  const bool useLsq = methodName == QLatin1String("lsq");
+  if (!useLsq && methodName != QLatin1String("analytic")) {
+    printError(command, QStringLiteral("--method \"%1\" is not analytic or lsq").arg(methodName));
+    return kExitUsage;
+  }
+  double alpha = 1.0;
+  if (parser.isSet(ewma)) {
+    const auto a = parseNumber(parser.value(ewma));
+    if (!a || *a <= 0.0 || *a > 1.0) {
+      printError(
+          command,
+          QStringLiteral("--ewma \"%1\" must be a number in (0, 1]").arg(parser.value(ewma)));
+      return kExitUsage;
+    }
+    if (!parser.isSet(counts)) {
+      printError(command, QStringLiteral("--ewma filters raw counts: it needs --counts"));
+      return kExitUsage;
+    }
+    alpha = *a;
+  }
+
+  device::DeviceProfile profile = device::defaultDeviceProfile();
+  if (parser.isSet(deviceOption)) {
+    auto loaded = device::loadDeviceProfile(parser.value(deviceOption));
+    if (auto* message = std::get_if<QString>(&loaded)) {
+      printError(command, *message);
+      return kExitDataError;
+    }
+    profile = std::get<device::DeviceProfile>(loaded);
+  }
+
+  QFile file;
+  const QString path = parser.value(input);
+  const bool opened = path == QLatin1String("-")
+                          ? file.open(stdin, QIODevice::ReadOnly)
+                          : (file.setFileName(path), file.open(QIODevice::ReadOnly));
+  if (!opened) {
+    printError(command, QStringLiteral("cannot read %1: %2").arg(path, file.errorString()));
+    return kExitDataError;
+  }
+  const QByteArray bytes = file.readAll();
+  const std::string_view text(bytes.constData(), static_cast<std::size_t>(bytes.size()));
+
+  // Header: each of the seven ids exactly once.
+  std::size_t pos = 0;
+  std::string_view header;
+  while (pos <= text.size()) {
+    const std::size_t nl = std::min(text.find('\n', pos), text.size());
+    header = trim(text.substr(pos, nl - pos));
+    pos = nl + 1;
+    if (!header.empty()) break;
+  }
+  if (header.empty()) {
+    printError(command, QStringLiteral("%1 has no header line").arg(path));
+    return kExitDataError;
+  }
+  std::vector<std::string_view> fields;
+  splitFields(header, fields);
+  const std::size_t columnCount = fields.size();
+  std::array<std::size_t, device::kSensorCount> column;
+  column.fill(columnCount);
+  for (std::size_t c = 0; c < fields.size(); ++c) {
+    const QString name =
+        QString::fromUtf8(fields[c].data(), static_cast<qsizetype>(fields[c].size()));
+    const auto sensor = profile.sensorIndex(name);
+    if (!sensor) continue;
+    auto& slot = column[static_cast<std::size_t>(*sensor)];
+    if (slot != columnCount) {
+      printError(command,
+                 QStringLiteral("malformed header: column \"%1\" appears twice").arg(name));
+      return kExitDataError;
+    }
+    slot = c;
+  }
+  QStringList missing;
+  for (int s = 0; s < device::kSensorCount; ++s) {
+    if (column[static_cast<std::size_t>(s)] == columnCount)
+      missing << profile.sensors[static_cast<std::size_t>(s)].id;
+  }
+  if (!missing.isEmpty()) {
+    printError(command, QStringLiteral("malformed header: no column for sensor(s) %1 (the header "
+                                       "must name the device's seven sensor ids)")
+                            .arg(missing.join(QStringLiteral(", "))));
+    return kExitDataError;
+  }
+
+  const device::AnalyticTrilateration analytic(profile);
+  const device::PoseEstimator lsq(profile);
+  device::WireCountsFilter filter(alpha);
+  const bool fromCounts = parser.isSet(counts);
+
+  std::string out;
+  out.reserve(bytes.size() * 2 + 128);
+  out.append("A_x,A_y,A_z,B_x,B_y,B_z,C_x,C_y,C_z,status,rms_mm\n");
+  std::string word;
+  while (pos < text.size()) {
+    const std::size_t nl = std::min(text.find('\n', pos), text.size());
+    const std::string_view line = trim(text.substr(pos, nl - pos));
+    pos = nl + 1;
+    if (line.empty()) continue;  // blank lines carry no sample
+    splitFields(line, fields);
+    device::WireLengths values{};
+    bool good = fields.size() == columnCount;
+    for (std::size_t s = 0; good && s < values.size(); ++s)
+      good = parseDouble(fields[column[s]], values[s]);
+    if (!good) {
+      appendRow(out, nullptr, "malformed", 0.0);
+      continue;
+    }
+    if (fromCounts) {
+      bool finite = true;
+      for (double v : values) finite = finite && std::isfinite(v);
+      if (finite) values = profile.lengthsFromCounts(filter.update(values));
+    }
+    if (useLsq) {
+      const device::PoseEstimate e = lsq.estimate(values);
+      if (e.ok())
+        appendRow(out, &e.vertices_base, "ok", e.rms_mm);
+      else
+        appendRow(out, nullptr, device::statusWord(e.status), 0.0);
+    } else {
+      const device::TrilaterationResult r = analytic.solve(values);
+      if (r.ok()) {
+        appendRow(out, &r.vertices_base, "ok", std::abs(r.sideMismatch_mm));
+      } else {
+        word = device::statusWord(r.status);
+        if (r.status == device::TrilaterationStatus::SpheresDoNotMeet ||
+            r.status == device::TrilaterationStatus::Degenerate ||
+            r.status == device::TrilaterationStatus::AboveBase) {
+          word.push_back('_');
+          word.push_back(device::vertexName(r.failedVertex));
+        }
+        appendRow(out, nullptr, word, 0.0);
+      }
+    }
+    if (out.size() > (1u << 20)) {
+      std::fwrite(out.data(), 1, out.size(), stdout);
+      out.clear();
+    }
+  }
+  std::fwrite(out.data(), 1, out.size(), stdout);
+  std::fflush(stdout);
+  return kExitOk;
+}
+
+}  // namespace turmell::cli

@@ -1,0 +1,185 @@
+#include "turmell/device/Conditioning.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "DeviceTestUtil.h"
+#include "EigenMatchers.h"
+#include "turmell/device/NoiseStudy.h"
+#include "turmell/device/PoseEstimator.h"
+#include "turmell/device/Trilateration.h"
+
+namespace turmell::device {
+namespace {
+
+using test::IsNear;
+
+Eigen::Matrix<double, 9, 1> stack(const kinematics::PlatformPoints& v) {
+  Eigen::Matrix<double, 9, 1> x;
+  x << v.A, v.B, v.C;
+  return x;
+}
+
+TEST(Conditioning, AnalyticJacobianMatchesFiniteDifferencesOfTheSolver) {
+  const DeviceProfile& p = defaultDeviceProfile();
+  const AnalyticTrilateration solver(p);
+  std::mt19937 rng(23);
+  for (int k = 0; k < 10; ++k) {
+    const kinematics::PlatformPoints truth = p.verticesAt(test::randomPoseNearHome(p, rng));
+    const auto M = analyticJacobian(p, truth);
+    ASSERT_TRUE(M.has_value());
+    const WireLengths l = p.lengthsFor(truth);
+    const double h = 1e-5;
+    for (int w = 0; w < kSensorCount; ++w) {
+      WireLengths plus = l, minus = l;
+      plus[static_cast<std::size_t>(w)] += h;
+      minus[static_cast<std::size_t>(w)] -= h;
+      const auto rp = solver.solve(plus), rm = solver.solve(minus);
+      ASSERT_TRUE(rp.ok() && rm.ok());
+      const Eigen::Matrix<double, 9, 1> fd =
+          (stack(rp.vertices_base) - stack(rm.vertices_base)) / (2 * h);
+      EXPECT_THAT(fd, IsNear(Eigen::Matrix<double, 9, 1>(M->col(w)), 1e-4 * (1 + M->col(w).norm())))
+          << "pose " << k << " wire " << w;
+    }
+  }
+}
+
+TEST(Conditioning, LeastSquaresJacobianMatchesFiniteDifferencesOfTheEstimator) {
+  const DeviceProfile& p = defaultDeviceProfile();
+  const PoseEstimator estimator(p);
+  std::mt19937 rng(29);
+  for (int k = 0; k < 5; ++k) {
+    const Eigen::Isometry3d T = test::randomPoseNearHome(p, rng);
+    const auto M = lsqJacobian(p, T);
+    ASSERT_TRUE(M.has_value());
+    const WireLengths l = p.lengthsAt(T);
+    const double h = 1e-4;
+    for (int w = 0; w < kSensorCount; ++w) {
+      WireLengths plus = l, minus = l;
+      plus[static_cast<std::size_t>(w)] += h;
+      minus[static_cast<std::size_t>(w)] -= h;
+      const auto ep = estimator.estimate(plus), em = estimator.estimate(minus);
+      ASSERT_TRUE(ep.ok() && em.ok());
+      const Eigen::Matrix<double, 9, 1> fd =
+          (stack(ep.vertices_base) - stack(em.vertices_base)) / (2 * h);
+      EXPECT_THAT(fd, IsNear(Eigen::Matrix<double, 9, 1>(M->col(w)), 1e-4 * (1 + M->col(w).norm())))
+          << "pose " << k << " wire " << w;
+    }
+  }
+}
+
+TEST(Conditioning, VertexCIsTheBadlyConditionedOneAtHome) {
+  const DeviceProfile& p = defaultDeviceProfile();
+  const Conditioning c = conditioningAt(p, p.T_base_platform_home);
+  ASSERT_TRUE(c.analyticValid && c.lsqValid);
+  // The reported weakness of this design: C amplifies wire errors by tens.
+  EXPECT_GT(c.analytic[2].worst, 10.0);
+  EXPECT_GT(c.analytic[2].worst, 3.0 * c.analytic[0].worst);
+  for (const VertexGain& g : c.analytic) {
+    EXPECT_GE(g.perWire, g.worst);                   // ‖M‖_F ≥ σ_max
+    EXPECT_LE(g.perWire, std::sqrt(3.0) * g.worst);  // rank ≤ 3
+  }
+}
+
+TEST(Conditioning, LeastSquaresNeverAmplifiesMoreThanTheAnalyticMethod) {
+  // Gauss–Markov: to first order both are unbiased linear estimators of the vertices from the
+  // same seven lengths, and the least-squares one has the smallest covariance, so per vertex
+  // both its Frobenius norm and its largest singular value are at most the analytic ones.
+  const DeviceProfile& p = defaultDeviceProfile();
+  std::mt19937 rng(31);
+  for (int k = 0; k < 200; ++k) {
+    const Conditioning c = conditioningAt(p, test::randomPoseNearHome(p, rng));
+    ASSERT_TRUE(c.analyticValid && c.lsqValid);
+    for (int v = 0; v < 3; ++v) {
+      const auto i = static_cast<std::size_t>(v);
+      EXPECT_LE(c.lsq[i].perWire, c.analytic[i].perWire * (1 + 1e-9)) << k << " " << v;
+      EXPECT_LE(c.lsq[i].worst, c.analytic[i].worst * (1 + 1e-9)) << k << " " << v;
+    }
+  }
+}
+
+TEST(Conditioning, SingularAnalyticSystemHasNoJacobian) {
+  // A in the plane of its anchors: the three wire normals lie in that plane, the system is
+  // singular (the apex height is not determined to first order).
+  const DeviceProfile& p = defaultDeviceProfile();
+  kinematics::PlatformPoints v = p.homeVertices_base();
+  v.A.z() = 0.0;
+  EXPECT_FALSE(analyticJacobian(p, v).has_value());
+}
+
+TEST(PoseGrid, IsAProductOfExponentialsAboutTheHomePose) {
+  const DeviceProfile& p = defaultDeviceProfile();
+  const PoseGrid grid;
+  EXPECT_THAT(grid.poseAt(p, 0, 0).matrix(), IsNear(p.T_base_platform_home.matrix(), 1e-12));
+  // A point on the first axis does not move under θ1.
+  const Eigen::Isometry3d T = grid.poseAt(p, 15, 0) * p.T_base_platform_home.inverse();
+  EXPECT_THAT(Eigen::Vector3d(T * grid.axis1.point_mm), IsNear(grid.axis1.point_mm, 1e-12));
+  const Eigen::AngleAxisd aa(T.linear());
+  EXPECT_NEAR(aa.angle(), geometry::degToRad(15.0), 1e-12);
+  EXPECT_EQ(grid.values1().size(), 9u);  // −20:5:20
+}
+
+TEST(ConditioningMap, CoversTheGridInOrder) {
+  const DeviceProfile& p = defaultDeviceProfile();
+  PoseGrid grid;
+  grid.theta1 = {-10, 10};
+  grid.theta2 = {0, 7};
+  grid.step_deg = 5;
+  const auto cells = conditioningMap(p, grid);
+  ASSERT_EQ(cells.size(), 5u * 3u);  // θ1 −10, −5, 0, 5, 10; θ2 0, 5, 7
+  EXPECT_DOUBLE_EQ(cells[0].theta1_deg, -10);
+  EXPECT_DOUBLE_EQ(cells[2].theta2_deg, 7);
+  for (const ConditioningCell& c : cells) {
+    EXPECT_TRUE(c.conditioning.lsqValid);
+    const Conditioning direct = conditioningAt(p, grid.poseAt(p, c.theta1_deg, c.theta2_deg));
+    EXPECT_DOUBLE_EQ(direct.lsq[2].worst, c.conditioning.lsq[2].worst);
+  }
+}
+
+TEST(NoiseStudy, LeastSquaresBeatsTheAnalyticMethodAtHalfAMillimetre) {
+  const DeviceProfile& p = defaultDeviceProfile();
+  NoiseStudyOptions options;
+  options.sigma_mm = 0.5;
+  options.samplesPerPose = 100;
+  options.grid.theta1 = {-10, 10};
+  options.grid.theta2 = {-10, 10};
+  options.grid.step_deg = 10;
+  const NoiseStudy study = runNoiseStudy(p, options);
+  ASSERT_EQ(study.cells.size(), 9u);
+  EXPECT_EQ(study.samples, 900);
+  EXPECT_EQ(study.lsqFailures, 0);
+  // C gains the most; the total error is smaller with least squares.
+  EXPECT_LT(study.lsqRms_mm[2], study.analyticRms_mm[2]);
+  const double analyticTotal =
+      std::hypot(study.analyticRms_mm[0], study.analyticRms_mm[1], study.analyticRms_mm[2]);
+  const double lsqTotal = std::hypot(study.lsqRms_mm[0], study.lsqRms_mm[1], study.lsqRms_mm[2]);
+  EXPECT_LT(lsqTotal, analyticTotal);
+  // The Monte-Carlo error agrees with the first-order prediction at home (within sampling
+  // error and the nonlinearity of the badly conditioned C).
+  const Conditioning home = conditioningAt(p, p.T_base_platform_home);
+  const NoiseCell& centre = study.cells[4];
+  ASSERT_DOUBLE_EQ(centre.theta1_deg, 0.0);
+  ASSERT_DOUBLE_EQ(centre.theta2_deg, 0.0);
+  EXPECT_NEAR(centre.lsqRms_mm[0] / (0.5 * home.lsq[0].perWire), 1.0, 0.25);
+  EXPECT_NEAR(centre.lsqRms_mm[2] / (0.5 * home.lsq[2].perWire), 1.0, 0.25);
+}
+
+TEST(NoiseStudy, ProgressCanCancel) {
+  NoiseStudyOptions options;
+  options.samplesPerPose = 5;
+  int calls = 0;
+  options.progress = [&](int done, int total) {
+    ++calls;
+    EXPECT_EQ(total, 81);
+    return done < 3;
+  };
+  const NoiseStudy study = runNoiseStudy(defaultDeviceProfile(), options);
+  EXPECT_TRUE(study.cancelled);
+  EXPECT_EQ(study.cells.size(), 3u);
+  EXPECT_EQ(calls, 3);
+}
+
+}  // namespace
+}  // namespace turmell::device
