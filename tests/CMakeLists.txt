@@ -5,8 +5,10 @@ add_subdirectory(support)
 
 # One folder per area; each adds its executables with turmell_add_test().
 set(TURMELL_TEST_AREAS
-  geometry kinematics protocol device acquisition analysis model storage report firmware cli ui
-  app)
+  geometry kinematics protocol device acquisition analysis model storage report firmware cli)
+if(TURMELL_BUILD_GUI)
+  list(APPEND TURMELL_TEST_AREAS ui app)
+endif()
 foreach(area IN LISTS TURMELL_TEST_AREAS)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
     add_subdirectory(${area})
