@@ -1,5 +1,6 @@
 #include <QCoreApplication>
 #include <QEventLoop>
+#include <QLoggingCategory>
 #include <QTimer>
 #include <cmath>
 
@@ -64,6 +65,8 @@ int runRecord(const QStringList& arguments) {
   // Record whatever comes, also from a device that does not answer Identify.
   so.requireIdentity = false;
 
+  // The command reports every transport error itself, as one line each.
+  QLoggingCategory::setFilterRules(QStringLiteral("turmell.acquisition*=false"));
   acquisition::SerialTransport transport(so);
   acquisition::Recorder recorder;
   if (const QString e = recorder.start(&transport, parser.value(out)); !e.isEmpty()) {

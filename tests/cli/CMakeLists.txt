@@ -9,3 +9,9 @@ add_dependencies(cli_tests turmell-cli)
 # db check/backup/restore and export, against databases the storage library writes.
 turmell_add_test(storage_cli_tests SOURCES CliRunner.h DbCliTest.cpp LIBS Turmell::core)
 add_dependencies(storage_cli_tests turmell-cli)
+
+# simulate, decode and record (record against the simulated device on a socat pty pair).
+turmell_add_test(link_cli_tests
+  SOURCES CliRunner.h SimulateCliTest.cpp DecodeCliTest.cpp RecordCliTest.cpp
+  LIBS Turmell::core Qt6::SerialPort)
+add_dependencies(link_cli_tests turmell-cli)

@@ -2,7 +2,7 @@
 
 namespace turmell::acquisition {
 
-Q_LOGGING_CATEGORY(lcAcquisitionCategory, "turmell.acquisition")
+Q_LOGGING_CATEGORY(lcAcquisitionCategory, "turmell.acquisition", QtInfoMsg)
 
 const QLoggingCategory& lcAcquisition() { return lcAcquisitionCategory(); }
 
