@@ -3,3 +3,4 @@ turmell_add_benchmark(analysis_benchmarks SOURCES AnalysisBenchmark.cpp LIBS Tur
 turmell_add_benchmark(device_benchmarks SOURCES DeviceBenchmark.cpp LIBS Turmell::core)
 turmell_add_benchmark(storage_benchmarks SOURCES StorageBenchmark.cpp LIBS Turmell::core)
 turmell_add_benchmark(protocol_benchmarks SOURCES ProtocolBenchmark.cpp LIBS Turmell::core)
+turmell_add_benchmark(pipeline_benchmarks SOURCES PipelineBenchmark.cpp LIBS Turmell::core)
