@@ -40,7 +40,7 @@ struct FitOptions {
   double robustScale_mm = 3.0;  // its scale: residual norms well above it are down-weighted
   int starts = 4;               // multi-start: initial estimate, circles, seeded perturbations
   std::uint64_t seed = 20251;   // fixes the perturbed starts: fits are reproducible
-  int multiStartSamples = 400;  // starts are compared on an even subsample of this size
+  int multiStartSamples = 150;  // starts are compared on an even subsample of this size
   int maxIterations = 100;
   bool computeCovariance = true;
   // σ of each coordinate, when known. Empty: estimated from the residuals of the fit.
