@@ -16,9 +16,10 @@ turmell_as_root() {
 # Installs the packages listed in the given files (one per line, '#' comments) that are not
 # installed yet. Nothing is downloaded when everything is there.
 turmell_install_packages() {
-  local wanted missing=()
-  wanted=$(cat "$@" | sed 's/#.*//' | tr -s ' \t' '\n' | sed '/^$/d' | sort -u)
-  for p in $wanted; do
+  local -a wanted=() missing=()
+  mapfile -t wanted < <(cat "$@" | sed 's/#.*//' | tr -s ' \t' '\n' | sed '/^$/d' | sort -u)
+  local p
+  for p in "${wanted[@]}"; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$p")
     fi
