@@ -4,6 +4,8 @@
 #include <QRegularExpression>
 #include <QStandardPaths>
 
+#include "turmell/Version.h"
+
 namespace turmell::storage {
 
 QString DatabaseConfig::describe() const {
@@ -94,8 +96,11 @@ std::optional<DatabaseConfig> DatabaseConfig::fromString(const QString& text, QS
 }
 
 QString DatabaseConfig::defaultSqlitePath() {
-  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
-  return QDir(dir).filePath(QStringLiteral("turmell.sqlite"));
+  // The platform's data location, under the product's name rather than the executable's, so
+  // that the app and turmell-cli share one file (~/.local/share/Turmell/turmell.sqlite,
+  // %LOCALAPPDATA%/Turmell/turmell.sqlite, ~/Library/Application Support/Turmell/...).
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation);
+  return QDir(dir).filePath(QLatin1String(kApplicationName) + QStringLiteral("/turmell.sqlite"));
 }
 
 }  // namespace turmell::storage

@@ -43,7 +43,8 @@ struct DatabaseConfig {
   // Parses libpq-style "key=value key=value" settings into a PostgreSQL configuration.
   static std::optional<DatabaseConfig> postgres(const QString& settings, QString* error = nullptr);
 
-  // The default SQLite file in the platform's application data location.
+  // The default SQLite file in the platform's data location: <data>/Turmell/turmell.sqlite,
+  // the same for the app and turmell-cli.
   static QString defaultSqlitePath();
 };
 
