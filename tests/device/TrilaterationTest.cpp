@@ -222,7 +222,7 @@ TEST(AnalyticTrilateration, TangentToleranceAcceptsNearTangentSpheres) {
   EXPECT_LT((r.vertices_base.A - flat.A).norm(), 1.0);
 }
 
-TEST(AnalyticTrilateration, ApexInTheBasePlaneIsDegenerateForB) {
+TEST(AnalyticTrilateration, ApexOnTheLineOfBsAnchorsIsDegenerate) {
   // A degenerate case: A on the line of B's two anchors (so the frame of B's three spheres is
   // undefined). Build a profile whose B anchors are collinear with the home A.
   DeviceProfile p = defaultDeviceProfile();
@@ -267,7 +267,9 @@ TEST(AnalyticTrilateration, StatusWordsAreDistinct) {
                                      TrilaterationStatus::AboveBase};
   for (auto a : all) {
     for (auto b : all) {
-      if (a != b) EXPECT_STRNE(statusWord(a), statusWord(b));
+      if (a != b) {
+        EXPECT_STRNE(statusWord(a), statusWord(b));
+      }
     }
   }
   EXPECT_STREQ(statusWord(TrilaterationStatus::Ok), "ok");

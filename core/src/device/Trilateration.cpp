@@ -169,8 +169,8 @@ TrilaterationResult AnalyticTrilateration::solve(const WireLengths& l) const {
     const Eigen::Vector3d c0 = foot + cz * ez;
     const Eigen::Vector3d c1 = foot - cz * ez;
     if (c0.z() <= 0.0) out.below[out.n++] = c0;
+    // When tangent (cz = 0) c1 is c0: one candidate.
     if (c1.z() <= 0.0 && cz > 0.0) out.below[out.n++] = c1;
-    if (c1.z() <= 0.0 && cz == 0.0 && out.n == 0) out.below[out.n++] = c1;
     return out.n > 0 ? TrilaterationStatus::Ok : TrilaterationStatus::AboveBase;
   };
   Candidates second, third;
