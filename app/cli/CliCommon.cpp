@@ -1,5 +1,6 @@
 #include "CliCommon.h"
 
+#include <QCoreApplication>
 #include <QTextStream>
 #include <cmath>
 #include <cstdio>
@@ -51,8 +52,10 @@ std::optional<int> parseOrExit(QCommandLineParser& parser, const QStringList& ar
   }
   if (parser.isSet(help)) {
     QString text = parser.helpText();
-    // QCommandLineParser names the program by arguments[0]; show the real invocation.
-    text.replace(QStringLiteral("Usage: ") + arguments.first(),
+    // QCommandLineParser names the program by the executable's path; show the invocation.
+    const QStringList appArguments = QCoreApplication::arguments();
+    const QString program = appArguments.isEmpty() ? arguments.first() : appArguments.first();
+    text.replace(QStringLiteral("Usage: ") + program,
                  QStringLiteral("Usage: turmell-cli ") + command);
     printOut(text);
     return kExitOk;

@@ -122,6 +122,8 @@ TEST(Cli, HelpAndVersionWork) {
   const CliResult fkHelp = runCli({"fk", "--help"});
   EXPECT_EQ(fkHelp.exitCode, 0);
   EXPECT_TRUE(QString::fromUtf8(fkHelp.out).contains("--theta1"));
+  EXPECT_TRUE(QString::fromUtf8(fkHelp.out).startsWith("Usage: turmell-cli fk"))
+      << fkHelp.out.toStdString();
   EXPECT_EQ(runCli({"--version"}).exitCode, 0);
 }
 
