@@ -57,7 +57,7 @@ TEST(Pipeline, TurnsEverySimulatedSampleIntoAPoseNearTheTruth) {
   // docs/device-link.md).
   EXPECT_LT(worstVertexError(out, r, geometry, 'A'), 2.0);
   EXPECT_LT(worstVertexError(out, r, geometry), 30.0);
-  EXPECT_EQ(out.otherFrames.size(), 2u + 1u + 6u);  // identify ×2, reply, status ×6
+  EXPECT_EQ(out.otherFrames.size(), 2u + 1u + 7u);  // identify ×2, reply, status ×7
 }
 
 TEST(Pipeline, LeastSquaresPosesUseAllWiresAndBeatTheAnalyticWorstCase) {

@@ -43,12 +43,12 @@ TEST(SimulatedDevice, StreamDecodesCleanlyWithOneSamplePerTick) {
   protocol::DecoderCounters c;
   protocol::decodeAll(r.bytes, &c);
   EXPECT_EQ(c.framesBad(), 0u);
-  EXPECT_EQ(c.bytesSkipped, 0u);
+  EXPECT_EQ(c.bytesSkipped, 1u);  // the 0x00 the firmware sends first at boot
   EXPECT_EQ(c.seqGaps, 0u);
   EXPECT_EQ(c.samples, 6u * protocol::kDefaultRate_hz);
-  EXPECT_EQ(c.statusFrames, 6u);
-  EXPECT_EQ(c.identifyFrames, 2u);  // the boot announcement and the host's request
-  EXPECT_EQ(c.replies, 1u);         // StartStreaming
+  EXPECT_EQ(c.statusFrames, 1u + 6u);  // at boot and every second
+  EXPECT_EQ(c.identifyFrames, 2u);     // the boot announcement and the host's request
+  EXPECT_EQ(c.replies, 1u);            // StartStreaming
   EXPECT_EQ(r.truth.size(), c.samples);
 }
 
@@ -56,7 +56,7 @@ TEST(SimulatedDevice, BytesAreExactlyTheEncoderBytesOfTheDecodedFrames) {
   SimulatorOptions o;
   o.trial = TrialKind::Flexion;
   const SimulatedRecording r = simulateRecording(o, 3.0);
-  Bytes rebuilt;
+  Bytes rebuilt{protocol::kDelimiter};  // the firmware's boot flush
   for (const auto& f : okFrames(r.bytes)) {
     const Bytes wire = std::visit(
         [&](const auto& p) -> Bytes {

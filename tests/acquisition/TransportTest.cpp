@@ -116,8 +116,9 @@ TEST(SimulatedTransport, AnswersCommandsSentThroughTheLink) {
   ASSERT_GE(c.replies.size(), 3u);
   EXPECT_EQ(c.replies[0].result, protocol::CommandResult::Ok);
   EXPECT_EQ(c.replies[1].result, protocol::CommandResult::BadArgument);
-  ASSERT_GE(status.size(), 1u);
-  EXPECT_EQ(status[0].rate_hz, 100);
+  ASSERT_GE(status.size(), 2u);  // at boot, and the one asked for
+  EXPECT_EQ(status[0].rate_hz, protocol::kDefaultRate_hz);
+  EXPECT_EQ(status[1].rate_hz, 100);
   EXPECT_NEAR(static_cast<double>(c.samples.size()), 100.0, 2.0);
 }
 

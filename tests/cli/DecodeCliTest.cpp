@@ -43,7 +43,7 @@ TEST_F(DecodeCli, CountsACleanStream) {
   }
   EXPECT_EQ(j.value("samples").toInt(), 600);
   EXPECT_EQ(j.value("frames_bad").toInt(), 0);
-  EXPECT_EQ(j.value("bytes_skipped").toInt(), 0);
+  EXPECT_EQ(j.value("bytes_skipped").toInt(), 1);  // the 0x00 the firmware sends at boot
   EXPECT_EQ(j.value("bytes_total").toInt(), m_bytes.size());
   EXPECT_EQ(j.value("format").toString(), QStringLiteral("raw"));
 }

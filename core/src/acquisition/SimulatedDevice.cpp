@@ -49,26 +49,31 @@ protocol::CalibrationBlock SimulatedDevice::calibrationFromProfile(
   return block;
 }
 
-std::uint16_t SimulatedDevice::ewmaStep(std::uint16_t y_q6, std::uint16_t x_counts,
-                                        std::uint16_t alpha_q8, bool first) {
-  const std::int32_t x_q6 = static_cast<std::int32_t>(x_counts) << protocol::kEwmaFractionBits;
-  if (first) return static_cast<std::uint16_t>(x_q6);
-  const std::int32_t d = x_q6 - static_cast<std::int32_t>(y_q6);
-  const std::int32_t step =
-      (static_cast<std::int32_t>(alpha_q8) * d) >> protocol::kAlphaFractionBits;
-  return static_cast<std::uint16_t>(static_cast<std::int32_t>(y_q6) + step);
+std::uint16_t SimulatedDevice::ewmaUpdate(std::int32_t& state, bool first, std::uint16_t x_counts,
+                                          std::uint16_t alpha_q8) {
+  constexpr int kOutputShift = 12 - protocol::kEwmaFractionBits;
+  const std::int32_t x = static_cast<std::int32_t>(x_counts) * 4096;
+  if (first) {
+    state = x;
+  } else {
+    state += ((x - state) * static_cast<std::int32_t>(alpha_q8)) >> protocol::kAlphaFractionBits;
+  }
+  return static_cast<std::uint16_t>((state + (1 << (kOutputShift - 1))) >> kOutputShift);
 }
 
 void SimulatedDevice::reset() {
   m_bootId = static_cast<std::uint16_t>(m_bootId + 1u);
   m_bootAt_us = m_now_us;
   m_sequence = 0;
-  m_streaming = false;
+  m_streaming = true;
   m_rate_hz = m_options.rate_hz;
   m_alpha_q8 = m_options.alpha_q8;
   m_ewmaPrimed = false;
   m_rxBadFrames = 0;
   m_rx.reset();
+  m_nextSample_us = m_now_us + period_us();
+  m_nextStatus_us = m_now_us + static_cast<std::uint64_t>(m_options.statusPeriod_s * 1e6);
+  if (m_linkUp) m_out.push_back(protocol::kDelimiter);
   protocol::IdentifyPayload id{};
   id.token = 0;
   id.protocolVersion = protocol::kProtocolVersion;
@@ -80,6 +85,7 @@ void SimulatedDevice::reset() {
   id.adcBits = protocol::kAdcBits;
   id.maxRate_hz = protocol::kMaxRate_hz;
   emitFrame(protocol::encodeFrame(m_bootId, m_sequence++, id));
+  buildStatus();
 }
 
 void SimulatedDevice::emitFrame(std::vector<std::uint8_t> wire, bool countAsSample) {
@@ -140,12 +146,10 @@ void SimulatedDevice::handleCommand(const protocol::CommandPayload& c) {
       return;
     }
     case Command::StartStreaming:
+      // The sample timer runs on from boot; only the filter restarts.
+      if (!m_streaming) m_ewmaPrimed = false;
+      m_streaming = true;
       reply(CommandResult::Ok);
-      if (!m_streaming) {
-        m_streaming = true;
-        m_nextSample_us = m_now_us + 1000000u / m_rate_hz;
-        m_nextStatus_us = m_now_us + static_cast<std::uint64_t>(m_options.statusPeriod_s * 1e6);
-      }
       return;
     case Command::StopStreaming:
       m_streaming = false;
@@ -157,7 +161,7 @@ void SimulatedDevice::handleCommand(const protocol::CommandPayload& c) {
         return;
       }
       m_rate_hz = c.value;
-      m_nextSample_us = m_now_us + 1000000u / m_rate_hz;
+      m_nextSample_us = m_now_us + period_us();  // the timer restarts
       reply(CommandResult::Ok);
       return;
     case Command::SetFilterAlpha:
@@ -198,17 +202,20 @@ void SimulatedDevice::handleCommand(const protocol::CommandPayload& c) {
 
 std::vector<std::uint8_t> SimulatedDevice::advanceTo(std::uint64_t time_us) {
   assert(time_us >= m_now_us);
-  while (m_streaming) {
-    const bool statusFirst = m_options.statusPeriod_s > 0.0 && m_nextStatus_us < m_nextSample_us;
+  const bool statusOn = m_options.statusPeriod_s > 0.0;
+  const auto statusPeriod_us = static_cast<std::uint64_t>(m_options.statusPeriod_s * 1e6);
+  while (true) {
+    // The timer ticks whether or not the device streams; a status frame comes every period.
+    const bool statusFirst = statusOn && m_nextStatus_us < m_nextSample_us;
     const std::uint64_t next = statusFirst ? m_nextStatus_us : m_nextSample_us;
     if (next > time_us) break;
     m_now_us = next;
     if (statusFirst) {
       buildStatus();
-      m_nextStatus_us += static_cast<std::uint64_t>(m_options.statusPeriod_s * 1e6);
+      m_nextStatus_us += statusPeriod_us;
     } else {
-      buildSample(next);
-      m_nextSample_us += 1000000u / m_rate_hz;
+      if (m_streaming) buildSample(next);
+      m_nextSample_us += period_us();
     }
   }
   m_now_us = time_us;
@@ -276,8 +283,7 @@ void SimulatedDevice::buildSample(std::uint64_t tick_us) {
   if (m_calibrationValid) s.flags |= protocol::kSampleImuBiasApplied;
   for (int c = 0; c < protocol::kChannelCount; ++c) {
     s.raw_counts[c] = static_cast<std::uint16_t>(counts[static_cast<std::size_t>(c)]);
-    m_ewma_q6[c] = ewmaStep(m_ewma_q6[c], s.raw_counts[c], m_alpha_q8, !m_ewmaPrimed);
-    s.ewma_q6[c] = m_ewma_q6[c];
+    s.ewma_q6[c] = ewmaUpdate(m_ewmaState[c], !m_ewmaPrimed, s.raw_counts[c], m_alpha_q8);
   }
   m_ewmaPrimed = true;
   imuReadings(t, s.imu);

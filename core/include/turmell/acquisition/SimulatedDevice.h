@@ -75,9 +75,10 @@ class SimulatedDevice {
   const SimulatorOptions& options() const { return m_options; }
   const MovementScript& script() const { return m_script; }
 
-  // Power-on or reset (opening the serial port resets the Mega): the boot counter increments,
-  // the sequence restarts at 0, streaming stops and an Identify frame (token 0) is announced.
-  // The first reset happens in the constructor.
+  // Power-on or reset (opening the serial port resets the Mega), as the firmware's begin(): the
+  // boot counter increments, the sequence restarts at 0, one 0x00 flushes the host's partial
+  // frame, an Identify (token 0) and a Status frame follow, and streaming is on. The first reset
+  // happens in the constructor.
   void reset();
 
   // Bytes from the host (commands); replies are produced at the current time.
@@ -110,15 +111,17 @@ class SimulatedDevice {
   static protocol::CalibrationBlock calibrationFromProfile(const device::DeviceProfile& profile,
                                                            std::uint32_t serial);
 
-  // The firmware's integer EWMA step on 1/64 counts (α = alpha_q8 / 256):
-  //   y ← x·64 on the first sample, else y ← y + ⌊alpha_q8 · (x·64 − y) / 256⌋ (arithmetic shift).
-  static std::uint16_t ewmaStep(std::uint16_t y_q6, std::uint16_t x_counts, std::uint16_t alpha_q8,
-                                bool first);
+  // The firmware's fixed-point EWMA (firmware/src/Ewma.h): state in 1/4096 count,
+  //   state ← x·4096 on the first sample, else state ← state + ⌊(x·4096 − state)·alpha_q8 / 256⌋,
+  // output rounded to 1/64 count.
+  static std::uint16_t ewmaUpdate(std::int32_t& state, bool first, std::uint16_t x_counts,
+                                  std::uint16_t alpha_q8);
 
  private:
   void emitFrame(std::vector<std::uint8_t> wire, bool countAsSample = false);
   void handleCommand(const protocol::CommandPayload& command);
   void buildSample(std::uint64_t tick_us);
+  std::uint64_t period_us() const { return 1000000u / m_rate_hz; }
   void buildStatus();
   std::uint32_t deviceMicros() const { return static_cast<std::uint32_t>(m_now_us - m_bootAt_us); }
   void imuReadings(double t_s, protocol::ImuReading imu[2]);
@@ -144,7 +147,7 @@ class SimulatedDevice {
   std::uint64_t m_nextSample_us = 0;
   std::uint64_t m_nextStatus_us = 0;
   bool m_ewmaPrimed = false;
-  std::uint16_t m_ewma_q6[protocol::kChannelCount] = {};
+  std::int32_t m_ewmaState[protocol::kChannelCount] = {};
   std::uint16_t m_rxBadFrames = 0;
   std::uint16_t m_maxSampleTime_us = 0;
   bool m_calibrationValid = true;
