@@ -161,6 +161,93 @@ bool sagittalJacobian(const AxisChart& chart, const double* w, const double* ab,
   return true;
 }
 
+// Tangent size of the shared blocks: two directions (2 each), two chart points (2 each), the
+// neutral vertices (9).
+constexpr int kGlobalTangent = 17;
+// Above this many moving samples the covariance comes from the Schur complement of JᵀJ (the
+// θ blocks are 2 × 2 and independent given the shared blocks) instead of ceres::Covariance,
+// whose sparse QR of the whole Jacobian takes seconds at 20 000 samples. Both give (JᵀJ)⁻¹.
+constexpr int kSchurCovarianceAbove = 2000;
+
+// Shared-block covariance G = S⁻¹, S = Σ JgᵀJg − JgᵀJθ (JθᵀJθ)⁻¹ JθᵀJg, from the (robustified)
+// Jacobian in tangent coordinates, and the covariance of the requested θ blocks,
+// U⁻¹ + U⁻¹ Wᵀ G W U⁻¹ with U = JθᵀJθ, W = JgᵀJθ.
+bool schurCovariance(ceres::Problem& problem, const std::vector<ceres::ResidualBlockId>& ids,
+                     const std::vector<double*>& order, const std::vector<int>& thetaColumn,
+                     const std::vector<int>& wanted,
+                     Eigen::Matrix<double, kGlobalTangent, kGlobalTangent>* G,
+                     std::vector<Eigen::Matrix2d>* angleCov) {
+  ceres::Problem::EvaluateOptions eval;
+  eval.parameter_blocks = order;
+  eval.residual_blocks = ids;
+  ceres::CRSMatrix J;
+  if (!problem.Evaluate(eval, nullptr, nullptr, nullptr, &J)) return false;
+  using Jg = Eigen::Matrix<double, 9, kGlobalTangent>;
+  Eigen::Matrix<double, kGlobalTangent, kGlobalTangent> S =
+      Eigen::Matrix<double, kGlobalTangent, kGlobalTangent>::Zero();
+  std::vector<Eigen::Matrix2d> Uinv(wanted.size());
+  std::vector<Eigen::Matrix<double, kGlobalTangent, 2>> W(wanted.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    Jg jg = Jg::Zero();
+    Eigen::Matrix<double, 9, 2> jt = Eigen::Matrix<double, 9, 2>::Zero();
+    for (int rr = 0; rr < 9; ++rr) {
+      const int row = static_cast<int>(9 * i) + rr;
+      for (int k = J.rows[static_cast<std::size_t>(row)];
+           k < J.rows[static_cast<std::size_t>(row) + 1]; ++k) {
+        const int c = J.cols[static_cast<std::size_t>(k)];
+        const double v = J.values[static_cast<std::size_t>(k)];
+        if (c < kGlobalTangent)
+          jg(rr, c) = v;
+        else if (thetaColumn[i] >= 0 && c - thetaColumn[i] >= 0 && c - thetaColumn[i] < 2)
+          jt(rr, c - thetaColumn[i]) = v;
+      }
+    }
+    S += jg.transpose() * jg;
+    if (thetaColumn[i] < 0) continue;
+    const Eigen::Matrix2d U = jt.transpose() * jt;
+    if (!(U.determinant() > 0.0)) return false;
+    const Eigen::Matrix2d Ui = U.inverse();
+    const Eigen::Matrix<double, kGlobalTangent, 2> w = jg.transpose() * jt;
+    S -= w * Ui * w.transpose();
+    for (std::size_t k = 0; k < wanted.size(); ++k) {
+      if (wanted[k] == static_cast<int>(i)) {
+        Uinv[k] = Ui;
+        W[k] = w;
+      }
+    }
+  }
+  const Eigen::LDLT<Eigen::Matrix<double, kGlobalTangent, kGlobalTangent>> ldlt(S);
+  if (ldlt.info() != Eigen::Success ||
+      !(ldlt.vectorD().minCoeff() > 1e-12 * ldlt.vectorD().maxCoeff()))
+    return false;
+  *G = ldlt.solve(Eigen::Matrix<double, kGlobalTangent, kGlobalTangent>::Identity());
+  angleCov->clear();
+  for (std::size_t k = 0; k < wanted.size(); ++k)
+    angleCov->push_back(Uinv[k] + Uinv[k] * W[k].transpose() * (*G) * W[k] * Uinv[k]);
+  return G->allFinite();
+}
+
+// Direction and sagittal-point covariances from the 8 × 8 tangent covariance of
+// (ω1, ab1, ω2, ab2).
+bool finishAxisCovariance(const Eigen::Matrix<double, 8, 8>& C, const AxisChart& tcChart,
+                          const AxisChart& stChart, const double* w1, const double* ab1,
+                          const double* w2, const double* ab2, PoeSolveOutput* out) {
+  if (!C.allFinite()) return false;
+  out->covarianceOk = true;
+  // Ceres' sphere manifold turns the direction by half the norm of its tangent vector (its Plus
+  // goes through the half-angle), so angles in radians are half the tangent coordinates.
+  out->tcDirectionCov = C.block<2, 2>(0, 0) / 4.0;
+  out->stDirectionCov = C.block<2, 2>(4, 4) / 4.0;
+  Eigen::Matrix<double, 2, 4> J;
+  out->tcPointValid = sagittalJacobian(tcChart, w1, ab1, &J);
+  out->tcPointCov = out->tcPointValid ? (J * C.block<4, 4>(0, 0) * J.transpose()).eval()
+                                      : Eigen::Matrix2d::Constant(std::nan(""));
+  out->stPointValid = sagittalJacobian(stChart, w2, ab2, &J);
+  out->stPointCov = out->stPointValid ? (J * C.block<4, 4>(4, 4) * J.transpose()).eval()
+                                      : Eigen::Matrix2d::Constant(std::nan(""));
+  return true;
+}
+
 }  // namespace
 
 PoeSolveOutput solvePoe(const PoeSolveInput& in) {
@@ -186,6 +273,9 @@ PoeSolveOutput solvePoe(const PoeSolveInput& in) {
   ceres::SphereManifold<3> sphere;
 
   auto orderingGroups = std::make_shared<ceres::ParameterBlockOrdering>();
+  std::vector<ceres::ResidualBlockId> residualIds;
+  std::vector<int> thetaColumn(in.indices.size(), -1);  // in the tangent Jacobian, see below
+  int movingSamples = 0;
   int residuals = 0;
   int tangentParameters = 2 + 2 + 2 + 2 + 9;
   for (std::size_t i = 0; i < in.indices.size(); ++i) {
@@ -193,11 +283,13 @@ PoeSolveOutput solvePoe(const PoeSolveInput& in) {
     if (pose.trial == Trial::Neutral) {
       auto* f = new ceres::AutoDiffCostFunction<NeutralSampleResidual, 9, 9>(
           new NeutralSampleResidual{stack(pose.points), pose.sqrtInformation});
-      problem.AddResidualBlock(f, loss.get(), X0);
+      residualIds.push_back(problem.AddResidualBlock(f, loss.get(), X0));
     } else {
       auto* f = new ceres::AutoDiffCostFunction<MovingSampleResidual, 9, 2, 3, 2, 3, 2, 9>(
           new MovingSampleResidual{stack(pose.points), pose.sqrtInformation, tcChart, stChart});
-      problem.AddResidualBlock(f, loss.get(), theta[i].data(), w1, ab1, w2, ab2, X0);
+      residualIds.push_back(
+          problem.AddResidualBlock(f, loss.get(), theta[i].data(), w1, ab1, w2, ab2, X0));
+      thetaColumn[i] = kGlobalTangent + 2 * movingSamples++;
       orderingGroups->AddElementToGroup(theta[i].data(), 0);
       tangentParameters += 2;
     }
@@ -267,6 +359,17 @@ PoeSolveOutput solvePoe(const PoeSolveInput& in) {
   }
 
   if (!in.computeCovariance) return out;
+  if (movingSamples > kSchurCovarianceAbove) {
+    std::vector<double*> order{w1, ab1, w2, ab2, X0};
+    for (std::size_t i = 0; i < in.indices.size(); ++i)
+      if (thetaColumn[i] >= 0) order.push_back(theta[i].data());
+    Eigen::Matrix<double, kGlobalTangent, kGlobalTangent> G;
+    if (!schurCovariance(problem, residualIds, order, thetaColumn, in.covarianceAngles, &G,
+                         &out.angleCov_rad2))
+      return out;
+    finishAxisCovariance(G.topLeftCorner<8, 8>(), tcChart, stChart, w1, ab1, w2, ab2, &out);
+    return out;
+  }
   ceres::Covariance::Options covOptions;
   covOptions.num_threads = 1;
   covOptions.algorithm_type = ceres::SPARSE_QR;
@@ -284,19 +387,7 @@ PoeSolveOutput solvePoe(const PoeSolveInput& in) {
   }
   Eigen::Matrix<double, 8, 8, Eigen::RowMajor> C;
   if (!covariance.GetCovarianceMatrixInTangentSpace(axisBlocks, C.data())) return out;
-  if (!C.allFinite()) return out;
-  out.covarianceOk = true;
-  // Ceres' sphere manifold turns the direction by half the norm of its tangent vector (its Plus
-  // goes through the half-angle), so angles in radians are half the tangent coordinates.
-  out.tcDirectionCov = C.block<2, 2>(0, 0) / 4.0;
-  out.stDirectionCov = C.block<2, 2>(4, 4) / 4.0;
-  Eigen::Matrix<double, 2, 4> J;
-  out.tcPointValid = sagittalJacobian(tcChart, w1, ab1, &J);
-  out.tcPointCov = out.tcPointValid ? (J * C.block<4, 4>(0, 0) * J.transpose()).eval()
-                                    : Eigen::Matrix2d::Constant(std::nan(""));
-  out.stPointValid = sagittalJacobian(stChart, w2, ab2, &J);
-  out.stPointCov = out.stPointValid ? (J * C.block<4, 4>(4, 4) * J.transpose()).eval()
-                                    : Eigen::Matrix2d::Constant(std::nan(""));
+  if (!finishAxisCovariance(C, tcChart, stChart, w1, ab1, w2, ab2, &out)) return out;
   for (int k : in.covarianceAngles) {
     Eigen::Matrix<double, 2, 2, Eigen::RowMajor> A;
     const double* t = theta[static_cast<std::size_t>(k)].data();
