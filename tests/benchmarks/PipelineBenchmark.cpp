@@ -5,6 +5,8 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QEventLoop>
+#include <QTimer>
 #include <ctime>
 
 #include "turmell/acquisition/DeviceLink.h"
@@ -128,9 +130,9 @@ void BM_LivePathCpuShareAt200Hz(benchmark::State& state) {
     const double cpu0 = processCpu_s();
     wall.start();
     transport.open();
-    while (wall.elapsed() < seconds * 1000.0) {
-      QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
-    }
+    QEventLoop loop;
+    QTimer::singleShot(static_cast<int>(seconds * 1000.0), &loop, &QEventLoop::quit);
+    loop.exec();
     const double cpu = processCpu_s() - cpu0;
     share = cpu / (wall.nsecsElapsed() * 1e-9);
     samples = n;
