@@ -342,6 +342,14 @@
         <source>%1° (at most %2°)</source>
         <translation>%1° (como máximo %2°)</translation>
     </message>
+    <message>
+        <source>%1 samples</source>
+        <translation>%1 muestras</translation>
+    </message>
+    <message>
+        <source>%1 samples · %2°</source>
+        <translation>%1 muestras · %2°</translation>
+    </message>
 </context>
 <context>
     <name>turmell::ui::ConnectionDialog</name>

@@ -316,8 +316,7 @@ void SessionController::connectTo(const ui::ConnectionRequest& request) {
   m_window.notice()->clearNotice();
   switch (request.kind) {
     case ui::LinkKind::Simulated:
-      QMetaObject::invokeMethod(m_worker,
-                                [w = m_worker, fast = m_demo] { w->openSimulated(fast); });
+      QMetaObject::invokeMethod(m_worker, [w = m_worker] { w->openSimulated(false); });
       break;
     case ui::LinkKind::Device:
       m_settings.lastPort = request.port;

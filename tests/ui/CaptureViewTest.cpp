@@ -105,3 +105,20 @@ TEST(CaptureView, AnInterruptedTrialIsCapturedAgain) {
 
 }  // namespace
 }  // namespace turmell::ui
+
+namespace turmell::ui {
+namespace {
+
+TEST(CaptureView, AcceptedTrialsKeepTheirQualityInThePlan) {
+  CaptureView view;
+  view.setPlan(1, 1);
+  view.begin();
+  view.trialStarted();
+  view.trialFinished(goodQuality(TrialKind::Neutral));
+  view.accept();
+  EXPECT_TRUE(view.steps()[0].summary.contains(QStringLiteral("400")));
+  EXPECT_TRUE(view.steps()[1].summary.isEmpty());
+}
+
+}  // namespace
+}  // namespace turmell::ui

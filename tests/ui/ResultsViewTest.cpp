@@ -28,8 +28,8 @@ TEST(ResultsView, ShowsBothAxesAndTheRom) {
   ResultsView view;
   EXPECT_FALSE(view.hasResult());
   view.setResult(result(20.0, true));
-  ASSERT_EQ(view.axesTable()->rowCount(), 2);
-  EXPECT_TRUE(view.axesTable()->item(0, 1)->text().contains(QStringLiteral("-50.2")));
+  ASSERT_EQ(view.axesTable()->columnCount(), 2);  // TC, ST
+  EXPECT_TRUE(view.axesTable()->item(1, 0)->text().contains(QStringLiteral("-50.2")));
   ASSERT_EQ(view.romTable()->rowCount(), 4);
   EXPECT_EQ(view.romTable()->item(0, 1)->text(), QStringLiteral("20.0"));
 }
@@ -37,8 +37,8 @@ TEST(ResultsView, ShowsBothAxesAndTheRom) {
 TEST(ResultsView, MarksAnUnidentifiableAxis) {
   ResultsView view;
   view.setResult(result(20.0, false));
-  EXPECT_EQ(view.axesTable()->item(0, 4)->text(), QStringLiteral("yes"));
-  EXPECT_TRUE(view.axesTable()->item(1, 4)->text().startsWith(QStringLiteral("NO")));
+  EXPECT_EQ(view.axesTable()->item(4, 0)->text(), QStringLiteral("yes"));
+  EXPECT_TRUE(view.axesTable()->item(4, 1)->text().startsWith(QStringLiteral("NO")));
 }
 
 TEST(ResultsView, ComparesLeftAndRightOnlyWhenBothExist) {
@@ -60,7 +60,7 @@ TEST(ResultsView, AddsTheOtherMethodsAxesOnDemand) {
   AnalysisResult circles = result(20.0, true);
   circles.method = QStringLiteral("circles");
   view.setComparisonMethodResult(circles);
-  EXPECT_EQ(view.axesTable()->rowCount(), 4);
+  EXPECT_EQ(view.axesTable()->columnCount(), 4);
 }
 
 TEST(ManifoldChart, TwoClicksRequestTheGeodesic) {

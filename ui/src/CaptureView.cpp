@@ -34,11 +34,16 @@ CaptureView::CaptureView(QWidget* parent) : QWidget(parent) {
   m_list->setSelectionMode(QAbstractItemView::NoSelection);
   m_list->setFocusPolicy(Qt::NoFocus);
   m_list->setMinimumWidth(230);
+  m_list->setMaximumWidth(340);
+  QFont listFont = m_list->font();
+  listFont.setPointSizeF(listFont.pointSizeF() * 1.15);
+  m_list->setFont(listFont);
   left->addWidget(m_list, 1);
   m_progress = new QProgressBar(this);
+  m_progress->setMaximumWidth(340);
   m_progress->setFormat(tr("%v of %m accepted"));
   left->addWidget(m_progress);
-  layout->addLayout(left, 1);
+  layout->addLayout(left, 0);
 
   auto* right = new QVBoxLayout();
   m_title = new QLabel(this);
@@ -94,7 +99,7 @@ CaptureView::CaptureView(QWidget* parent) : QWidget(parent) {
   review->addStretch(1);
   right->addLayout(review);
   right->addStretch(1);
-  layout->addLayout(right, 2);
+  layout->addLayout(right, 1);
 
   connect(m_begin, &QPushButton::clicked, this, &CaptureView::begin);
   connect(m_start, &QPushButton::clicked, this, &CaptureView::manualStartRequested);
@@ -160,12 +165,12 @@ void CaptureView::begin() {
 }
 
 void CaptureView::arm() {
-  m_hasQuality = false;
-  if (finished()) {
+  if (finished()) {  // the last trial's quality stays in sight
     refresh();
     emit captureFinished();
     return;
   }
+  m_hasQuality = false;
   m_steps[m_current].state = StepState::Waiting;
   refresh();
   emit armRequested(m_current, m_steps[m_current].kind);
@@ -195,6 +200,12 @@ void CaptureView::trialFinished(const TrialQuality& quality) {
 void CaptureView::accept() {
   if (m_current < 0 || finished() || m_steps[m_current].state != StepState::Review) return;
   m_steps[m_current].state = StepState::Accepted;
+  m_steps[m_current].summary =
+      m_quality.kind == TrialKind::Neutral
+          ? tr("%1 samples").arg(m_quality.samples)
+          : tr("%1 samples · %2°")
+                .arg(m_quality.samples)
+                .arg(QLocale().toString(m_quality.rangeCovered_deg, 'f', 0));
   emit acceptRequested(m_current);
   ++m_current;
   arm();
@@ -230,8 +241,9 @@ void CaptureView::refresh() {
         mark = QStringLiteral("✔");
         break;
     }
-    auto* item =
-        new QListWidgetItem(tr("%1  %2 %3").arg(mark, kindName(s.kind)).arg(s.repetition), m_list);
+    QString text = tr("%1  %2 %3").arg(mark, kindName(s.kind)).arg(s.repetition);
+    if (!s.summary.isEmpty()) text += QStringLiteral("   (") + s.summary + QStringLiteral(")");
+    auto* item = new QListWidgetItem(text, m_list);
     if (static_cast<int>(i) == m_current) {
       QFont f = item->font();
       f.setBold(true);

@@ -25,7 +25,7 @@ QChart* makeChart(const QString& title) {
   auto* chart = new QChart();
   chart->setTitle(title);
   chart->setMargins(QMargins(4, 4, 4, 4));
-  chart->legend()->setAlignment(Qt::AlignRight);
+  chart->legend()->setAlignment(Qt::AlignBottom);
   chart->setAnimationOptions(QChart::NoAnimation);
   QFont titleFont = chart->titleFont();
   titleFont.setBold(true);

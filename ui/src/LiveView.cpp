@@ -60,8 +60,10 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent) {
   m_plots = new LivePlots(split);
   split->addWidget(left);
   split->addWidget(m_plots);
-  split->setStretchFactor(0, 5);
-  split->setStretchFactor(1, 4);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 1);
+  m_plots->setMinimumWidth(360);
+  split->setSizes({540, 440});
 }
 
 }  // namespace turmell::ui

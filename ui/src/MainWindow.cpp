@@ -58,7 +58,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   m_dock->setWidget(m_patients);
   addDockWidget(Qt::LeftDockWidgetArea, m_dock);
-  resizeDocks({m_dock}, {300}, Qt::Horizontal);
+  resizeDocks({m_dock}, {250}, Qt::Horizontal);
 
   createActions();
   createMenus();

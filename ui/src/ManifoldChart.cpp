@@ -51,6 +51,7 @@ ManifoldChart::ManifoldChart(QWidget* parent) : QChartView(new QChart(), parent)
   m_pickSeries->setMarkerSize(11);
   m_pickSeries->setColor(QColor(0xe0, 0x1b, 0x24));
   c->addSeries(m_pickSeries);
+  for (QLegendMarker* m : c->legend()->markers(m_pickSeries)) m->setVisible(false);
   m_pickSeries->attachAxis(m_x);
   m_pickSeries->attachAxis(m_y);
   fitAxes();

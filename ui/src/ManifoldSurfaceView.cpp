@@ -11,6 +11,8 @@ ManifoldSurfaceView::ManifoldSurfaceView(QWidget* parent) : Scene3DWidget(parent
   setAccessibleName(tr("3D view of the platform centre manifold"));
   m_surface = std::make_unique<scene::VertexSet>(root(), scene::VertexSet::Kind::Triangles);
   m_lines = std::make_unique<scene::VertexSet>(root(), scene::VertexSet::Kind::Lines);
+  // The surface spreads mostly across the shank axis: look at it from above.
+  setCameraPreset(CameraPreset::Top);
 }
 
 ManifoldSurfaceView::~ManifoldSurfaceView() = default;
@@ -61,7 +63,7 @@ void ManifoldSurfaceView::setData(const ManifoldSurfaceData& data) {
       lo = QVector3D(std::min(lo.x(), q.x()), std::min(lo.y(), q.y()), std::min(lo.z(), q.z()));
       hi = QVector3D(std::max(hi.x(), q.x()), std::max(hi.y(), q.y()), std::max(hi.z(), q.z()));
     }
-    setViewTarget((lo + hi) / 2.f, std::max(120.f, 2.6f * (hi - lo).length()));
+    setViewTarget((lo + hi) / 2.f, std::max(100.f, 1.7f * (hi - lo).length()));
   }
   const QColor trajectoryColour(0xe0, 0x1b, 0x24);
   for (const auto& t : data.trajectories_base_mm) {

@@ -15,6 +15,7 @@ namespace turmell::ui {
 
 PatientPanel::PatientPanel(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("PatientPanel"));
+  setMinimumWidth(230);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(6, 6, 6, 6);
 

@@ -87,8 +87,8 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
 
   auto* axesLabel = new QLabel(tr("<b>Axes</b> (base frame, mm; sagittal point on y = 0)"), left);
   col->addWidget(axesLabel);
-  m_axes = makeTable(left, {tr("Direction"), tr("Sagittal point (mm)"), tr("± direction (95 %)"),
-                            tr("± point (95 %)"), tr("Identifiable"), tr("Plücker (ω : m)")});
+  m_axes = makeTable(left, {});
+  m_axes->horizontalHeader()->setStretchLastSection(false);
   m_axes->setObjectName(QStringLiteral("axesTable"));
   col->addWidget(m_axes, 2);
 
@@ -117,10 +117,12 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   right->addWidget(surfaceBox);
   right->setStretchFactor(0, 3);
   right->setStretchFactor(1, 2);
+  right->setSizes({430, 290});
   split->addWidget(left);
   split->addWidget(right);
-  split->setStretchFactor(0, 5);
-  split->setStretchFactor(1, 4);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 1);
+  split->setSizes({500, 480});
 
   connect(m_compare, &QPushButton::clicked, this, [this] {
     const QString current = m_result ? m_result->method : QStringLiteral("poe");
@@ -175,17 +177,36 @@ void ResultsView::setComparisonMethodResult(const std::optional<AnalysisResult>&
 }
 
 void ResultsView::fillAxes() {
+  // One column per axis (and per axis of the comparison method), one row per quantity: two
+  // columns of numbers fit the window's width better than six.
+  m_axes->clear();
   m_axes->setRowCount(0);
+  m_axes->setColumnCount(0);
   if (!m_result) return;
   const QLocale l;
-  auto addRow = [&](const QString& name, const AxisResult& a) {
-    const int row = m_axes->rowCount();
-    m_axes->insertRow(row);
-    m_axes->setVerticalHeaderItem(row, item(name));
-    m_axes->setItem(row, 0, item(vec(a.direction, 3)));
-    m_axes->setItem(row, 1, item(vec(a.sagittalPoint_mm, 1)));
-    m_axes->setItem(row, 2, item(tr("%1°").arg(l.toString(a.directionCi95_deg, 'f', 1))));
-    m_axes->setItem(row, 3, item(tr("%1 mm").arg(l.toString(a.pointCi95_mm, 'f', 1))));
+  struct Column {
+    QString name;
+    const AxisResult* axis;
+  };
+  std::vector<Column> columns = {{tr("TC"), &m_result->tc}, {tr("ST"), &m_result->st}};
+  if (m_otherMethod) {
+    const QString suffix = QStringLiteral(" (") + methodName(m_otherMethod->method) + ")";
+    columns.push_back({tr("TC") + suffix, &m_otherMethod->tc});
+    columns.push_back({tr("ST") + suffix, &m_otherMethod->st});
+  }
+  const QStringList rows = {tr("Direction"),          tr("Sagittal point (mm)"),
+                            tr("± direction (95 %)"), tr("± point (95 %)"),
+                            tr("Identifiable"),       tr("Plücker (ω : m)")};
+  m_axes->setRowCount(static_cast<int>(rows.size()));
+  m_axes->setColumnCount(static_cast<int>(columns.size()));
+  m_axes->setVerticalHeaderLabels(rows);
+  for (int c = 0; c < static_cast<int>(columns.size()); ++c) {
+    const AxisResult& a = *columns[std::size_t(c)].axis;
+    m_axes->setHorizontalHeaderItem(c, item(columns[std::size_t(c)].name));
+    m_axes->setItem(0, c, item(vec(a.direction, 3)));
+    m_axes->setItem(1, c, item(vec(a.sagittalPoint_mm, 1)));
+    m_axes->setItem(2, c, item(tr("%1°").arg(l.toString(a.directionCi95_deg, 'f', 1))));
+    m_axes->setItem(3, c, item(tr("%1 mm").arg(l.toString(a.pointCi95_mm, 'f', 1))));
     auto* ident = item(a.identifiable ? tr("yes") : tr("NO — not reliable"));
     if (!a.identifiable) {
       ident->setForeground(QColor(0xc6, 0x28, 0x28));
@@ -193,15 +214,8 @@ void ResultsView::fillAxes() {
       f.setBold(true);
       ident->setFont(f);
     }
-    m_axes->setItem(row, 4, ident);
-    m_axes->setItem(row, 5, item(plucker(a.plucker)));
-  };
-  addRow(tr("TC"), m_result->tc);
-  addRow(tr("ST"), m_result->st);
-  if (m_otherMethod) {
-    const QString suffix = QStringLiteral(" (") + methodName(m_otherMethod->method) + ")";
-    addRow(tr("TC") + suffix, m_otherMethod->tc);
-    addRow(tr("ST") + suffix, m_otherMethod->st);
+    m_axes->setItem(4, c, ident);
+    m_axes->setItem(5, c, item(plucker(a.plucker)));
   }
   m_axes->resizeColumnsToContents();
 }

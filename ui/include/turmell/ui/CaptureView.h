@@ -31,6 +31,7 @@ class CaptureView : public QWidget {
     TrialKind kind = TrialKind::Neutral;
     int repetition = 1;  // 1-based within its kind
     StepState state = StepState::Pending;
+    QString summary;  // the accepted trial's quality in a few words
   };
 
   explicit CaptureView(QWidget* parent = nullptr);

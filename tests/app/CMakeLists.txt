@@ -1,0 +1,7 @@
+# The turmell executable end to end, under Xvfb with Qt3D's OpenGL renderer.
+if(TARGET turmell)
+  turmell_add_test(app_tests XVFB TIMEOUT 600
+    SOURCES DemoScreenshotTest.cpp
+    LIBS Qt6::Gui)
+  add_dependencies(app_tests turmell)
+endif()
