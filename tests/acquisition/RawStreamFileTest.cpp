@@ -8,6 +8,7 @@
 
 #include "AcquisitionTestUtil.h"
 #include "TestPaths.h"
+#include "turmell/protocol/Decoder.h"
 
 namespace turmell::acquisition {
 namespace {
@@ -113,6 +114,28 @@ TEST(RawStreamFile, ReportsDamageAndWrongFilesWithoutCrashing) {
     const RawStream s = parseRawStream(b);
     EXPECT_LE(s.records.size(), 4u);
   }
+}
+
+}  // namespace
+}  // namespace turmell::acquisition
+
+namespace turmell::acquisition {
+namespace {
+
+// A version-1 recording written when the format was introduced: later builds must read it.
+TEST(RawStreamFile, ReadsTheFrozenVersion1Recording) {
+  const RawStream s =
+      readRawStream(turmell::test::dataPath(QStringLiteral("acquisition/flexion-v1.turmraw")));
+  ASSERT_EQ(s.status, RawStreamStatus::Ok) << s.message.toStdString();
+  EXPECT_EQ(s.version, 1);
+  EXPECT_EQ(s.created_us, 1765584000000000);
+  EXPECT_TRUE(s.description.contains(QStringLiteral("frozen test recording")));
+  ASSERT_EQ(s.records.size(), 15u);
+  EXPECT_EQ(s.records[0].kind, RecordKind::Event);
+  protocol::DecoderCounters c;
+  protocol::decodeAll(s.deviceBytes(), &c);
+  EXPECT_EQ(c.samples, 100u);
+  EXPECT_EQ(c.framesBad(), 0u);
 }
 
 }  // namespace
