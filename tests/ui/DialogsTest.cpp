@@ -71,3 +71,40 @@ TEST(Translations, SpanishIsEmbeddedAndComplete) {
 
 }  // namespace
 }  // namespace turmell::ui
+
+#include <QApplication>
+
+#include "turmell/ui/MainWindow.h"
+
+namespace turmell::ui {
+namespace {
+
+TEST(Translations, TheSpanishWindowFitsA1280By800Screen) {
+  QTranslator translator;
+  ASSERT_TRUE(translator.load(QStringLiteral(":/i18n/turmell_es.qm")));
+  QApplication::installTranslator(&translator);
+  {
+    MainWindow window;
+    SessionContext c;
+    c.patientName = QStringLiteral("María de los Ángeles Fernández-Villaverde");
+    c.patientIdentifier = QStringLiteral("HCL-2026-000123");
+    c.side = Side::Right;
+    c.calibrationDate = QDateTime::currentDateTime().addDays(-40);
+    window.setContext(c);
+    LinkStatus link;
+    link.kind = LinkKind::Simulated;
+    link.frameRate_hz = 200;
+    link.droppedFrames = 12;
+    window.setLinkStatus(link);
+    window.resize(1280, 800);
+    window.show();
+    EXPECT_LE(window.minimumSizeHint().width(), 1280);
+    EXPECT_LE(window.width(), 1280);
+    EXPECT_EQ(window.action(MainWindow::Action::ShowResults)->text(),
+              QStringLiteral("&Resultados"));
+  }
+  QApplication::removeTranslator(&translator);
+}
+
+}  // namespace
+}  // namespace turmell::ui

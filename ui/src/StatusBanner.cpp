@@ -43,6 +43,10 @@ StatusBanner::StatusBanner(QWidget* parent) : QWidget(parent) {
     l->setFont(f);
     l->setTextFormat(Qt::PlainText);
   }
+  // The patient label gives way first when the window is narrow (the full text is its tooltip);
+  // the side, link and calibration chips never shrink.
+  m_patient->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  m_patient->setMinimumWidth(120);
   layout->addWidget(m_patient, 1);
   layout->addWidget(m_side);
   layout->addWidget(m_link);
@@ -89,6 +93,7 @@ void StatusBanner::setContext(const SessionContext& context) {
             : tr("Patient: %1 (%2)").arg(context.patientName, context.patientIdentifier));
     m_patient->setStyleSheet(QStringLiteral("QLabel { font-weight: bold; }"));
   }
+  m_patient->setToolTip(m_patient->text());
   m_side->setText(sideName(context.side));
   styleChip(m_side, context.side == Side::Left    ? QStringLiteral("#1565c0")
                     : context.side == Side::Right ? QStringLiteral("#6a1b9a")
