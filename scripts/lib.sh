@@ -69,7 +69,7 @@ turmell_start_gui() {
   # screenshot, so the command still shows that the application works.
   local shot="$build/turmell-demo.png"
   turmell_log "no display found: running the demo session under Xvfb, screenshot in $shot"
-  QT3D_RENDERER=opengl xvfb-run -a -s '-screen 0 1280x800x24' "$gui" --screenshot "$shot" "$@"
+  QT3D_RENDERER=opengl xvfb-run -a -s '-screen 0 1280x800x24' "$gui" --demo --screenshot "$shot" "$@"
   turmell_log "screenshot written: $shot"
 }
 
