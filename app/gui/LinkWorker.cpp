@@ -248,7 +248,7 @@ void LinkWorker::onSample(const acquisition::Sample& s) {
       while (m_trail.size() > kTrailSamples / kTrailStep) m_trail.pop_front();
     }
   }
-  for (int i = 0; i < device::kSensorCount && i < m_view.wires.size(); ++i) {
+  for (int i = 0; i < device::kSensorCount && i < static_cast<int>(m_view.wires.size()); ++i) {
     const device::Sensor& sensor = m_profile.sensors[std::size_t(i)];
     ui::WireState& w = m_view.wires[std::size_t(i)];
     const double l = s.lengths_mm[std::size_t(i)];
