@@ -62,7 +62,7 @@ TEST_F(BackupRestore, BackupsDuringACaptureAreIntact) {
   CaptureWriter writer(DatabaseConfig::sqlite(path("live.sqlite")), trial);
   qint64 seq = 0;
   for (int round = 0; round < 5; ++round) {
-    for (int i = 0; i < 200; ++i) writer.push(syntheticSample(seq++, seq));
+    for (int i = 0; i < 200; ++i, ++seq) writer.push(syntheticSample(seq, seq));
     QThread::msleep(30);
     const BackupReport b = backupFile(path("live.sqlite"), path("during.sqlite"));
     ASSERT_TRUE(b.ok) << b.message.toStdString();

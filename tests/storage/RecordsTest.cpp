@@ -203,8 +203,9 @@ TEST_P(Records, EveryQuantityColumnHasItsUnitStored) {
   }
   const QStringList suffixes{"_mm", "_kg", "_deg", "_ms", "_us", "_mps2", "_dps", "_at"};
   int quantities = 0;
-  for (const QString& table : {"patients", "calibrations", "calibration_sensors", "sessions",
-                               "registrations", "trials", "samples", "poses", "results"}) {
+  for (const QString& table :
+       QStringList{"patients", "calibrations", "calibration_sensors", "sessions", "registrations",
+                   "trials", "samples", "poses", "results"}) {
     QSqlQuery q(db->connection());
     ASSERT_TRUE(q.exec(QString("SELECT * FROM %1 WHERE 1 = 0").arg(table)));
     const QSqlRecord rec = q.record();
