@@ -121,6 +121,8 @@ TEST_F(SerialTransportTest, ReconnectsAfterThePortDisappearsAndRecordsTheGap) {
   ASSERT_TRUE(m_pty->start());  // plugged in again
   ASSERT_TRUE(waitFor([&] { return dev.open(true); }));
   ASSERT_TRUE(waitFor([&] { return transport.state() == TransportState::Connected; }));
+  // The gap arrives as a queued signal from the port's thread, possibly after the state change.
+  ASSERT_TRUE(waitFor([&] { return !gaps.empty(); }));
   ASSERT_EQ(gaps.size(), 1u);
   EXPECT_GT(gaps[0].restored_us, gaps[0].lost_us);
   // The link restarted streaming on the new boot.
