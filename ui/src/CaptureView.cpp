@@ -139,10 +139,12 @@ QString CaptureView::instruction(TrialKind kind) {
 
 void CaptureView::setPlan(int neutral, int perKind) {
   m_steps.clear();
-  for (int i = 1; i <= neutral; ++i) m_steps.push_back({TrialKind::Neutral, i, StepState::Pending});
-  for (int i = 1; i <= perKind; ++i) m_steps.push_back({TrialKind::Flexion, i, StepState::Pending});
+  for (int i = 1; i <= neutral; ++i)
+    m_steps.push_back({TrialKind::Neutral, i, StepState::Pending, QString()});
+  for (int i = 1; i <= perKind; ++i)
+    m_steps.push_back({TrialKind::Flexion, i, StepState::Pending, QString()});
   for (int i = 1; i <= perKind; ++i) {
-    m_steps.push_back({TrialKind::Inversion, i, StepState::Pending});
+    m_steps.push_back({TrialKind::Inversion, i, StepState::Pending, QString()});
   }
   m_current = -1;
   m_hasQuality = false;
