@@ -7,6 +7,7 @@ turmell_add_test(ui_tests GUI
     LivePlotsTest.cpp
     PlatformViewTest.cpp
     ResultsViewTest.cpp
+    ManifoldSurfaceViewTest.cpp
     DialogsTest.cpp
   LIBS Turmell::ui Qt6::Test Qt6::Charts)
 

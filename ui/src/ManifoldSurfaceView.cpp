@@ -1,80 +1,304 @@
 #include "turmell/ui/ManifoldSurfaceView.h"
 
-#include "Scene3D.h"
+#include <Eigen/Geometry>
+#include <QKeyEvent>
+#include <QLocale>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
 
 namespace turmell::ui {
 
-using scene::toQt;
+namespace {
 
-ManifoldSurfaceView::ManifoldSurfaceView(QWidget* parent) : Scene3DWidget(parent) {
+constexpr double kDefaultAzimuth_deg = 35.0;
+constexpr double kDefaultElevation_deg = 50.0;
+constexpr double kMaxElevation_deg = 89.0;
+constexpr double kMinZoom = 0.25, kMaxZoom = 20.0;
+const QColor kBackground(0xf4, 0xf6, 0xf8);
+const QColor kGrid(0x30, 0x30, 0x30, 100);
+const QColor kTrajectory(0xe0, 0x1b, 0x24);
+const QColor kInk(0x33, 0x33, 0x33);
+
+double degToRad(double deg) { return deg * M_PI / 180.0; }
+
+// 1, 2 or 5 times a power of ten, the largest not above `limit`.
+double roundLength(double limit) {
+  if (!(limit > 0.0)) return 0.0;
+  const double p = std::pow(10.0, std::floor(std::log10(limit)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * p <= limit) return m * p;
+  return p;
+}
+
+}  // namespace
+
+ManifoldSurfaceView::ManifoldSurfaceView(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("ManifoldSurfaceView"));
   setAccessibleName(tr("3D view of the platform centre manifold"));
-  m_surface = std::make_unique<scene::VertexSet>(root(), scene::VertexSet::Kind::Triangles);
-  m_lines = std::make_unique<scene::VertexSet>(root(), scene::VertexSet::Kind::Lines);
-  // The surface spreads mostly across the shank axis: look at it from above.
-  setCameraPreset(CameraPreset::Top);
+  const QString hint =
+      tr("Drag or use the arrow keys to turn, the wheel or +/− to zoom, double-click or Home "
+         "to reset the view.");
+  setAccessibleDescription(hint);
+  setToolTip(hint);
+  setFocusPolicy(Qt::StrongFocus);
+  setAutoFillBackground(false);
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  resetView();
 }
 
 ManifoldSurfaceView::~ManifoldSurfaceView() = default;
 
 void ManifoldSurfaceView::setData(const ManifoldSurfaceData& data) {
-  std::vector<QVector3D> tri, lines;
-  std::vector<QColor> triColours, lineColours;
-  m_triangles = 0;
+  m_quads.clear();
+  m_segments.clear();
+  std::vector<Eigen::Vector3d> extent;
   const int rows = data.rows, cols = data.cols;
   if (rows >= 2 && cols >= 2 && static_cast<int>(data.points_base_mm.size()) == rows * cols) {
-    auto at = [&](int r, int c) { return toQt(data.points_base_mm[std::size_t(r * cols + c)]); };
-    // Colour runs with the chart coordinates: θ1 (rows) blue → orange, θ2 (cols) lighter.
-    auto colour = [&](int r, int c) {
-      const double u = double(r) / (rows - 1), v = double(c) / (cols - 1);
-      return QColor::fromRgbF(float(0.25 + 0.65 * u), float(0.45 + 0.25 * v),
-                              float(0.85 - 0.6 * u));
-    };
+    auto at = [&](int r, int c) { return data.points_base_mm[std::size_t(r * cols + c)]; };
+    m_quads.reserve(std::size_t((rows - 1) * (cols - 1)));
     for (int r = 0; r + 1 < rows; ++r) {
       for (int c = 0; c + 1 < cols; ++c) {
-        const int quad[6][2] = {{r, c}, {r + 1, c},     {r + 1, c + 1},
-                                {r, c}, {r + 1, c + 1}, {r, c + 1}};
-        for (const auto& q : quad) {
-          tri.push_back(at(q[0], q[1]));
-          triColours.push_back(colour(q[0], q[1]));
-        }
-        m_triangles += 2;
+        Quad q;
+        q.corners_base_mm = {at(r, c), at(r + 1, c), at(r + 1, c + 1), at(r, c + 1)};
+        if (!std::all_of(q.corners_base_mm.begin(), q.corners_base_mm.end(),
+                         [](const Eigen::Vector3d& p) { return p.allFinite(); }))
+          continue;
+        // The quad's normal from its diagonals (a non-planar quad has no single normal; this
+        // one is the average of its two triangles' up to scale).
+        const Eigen::Vector3d n = (q.corners_base_mm[2] - q.corners_base_mm[0])
+                                      .cross(q.corners_base_mm[3] - q.corners_base_mm[1]);
+        q.normal_base = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
+        // Colour runs with the chart coordinates: θ1 (rows) blue → orange, θ2 (cols) lighter.
+        const double u = (r + 0.5) / (rows - 1), v = (c + 0.5) / (cols - 1);
+        q.colour = QColor::fromRgbF(float(0.25 + 0.65 * u), float(0.45 + 0.25 * v),
+                                    float(0.85 - 0.6 * u));
+        m_quads.push_back(q);
+        extent.insert(extent.end(), q.corners_base_mm.begin(), q.corners_base_mm.end());
       }
     }
-    const QColor gridColour(0x30, 0x30, 0x30);
-    for (int r = 0; r < rows; ++r) {
-      for (int c = 0; c < cols; ++c) {
-        if (c + 1 < cols) {
-          lines.push_back(at(r, c));
-          lines.push_back(at(r, c + 1));
-          lineColours.insert(lineColours.end(), 2, gridColour);
-        }
-        if (r + 1 < rows) {
-          lines.push_back(at(r, c));
-          lines.push_back(at(r + 1, c));
-          lineColours.insert(lineColours.end(), 2, gridColour);
-        }
-      }
-    }
-    // Look at the surface's centre from a distance that shows all of it.
-    QVector3D lo = at(0, 0), hi = lo;
-    for (const auto& p : data.points_base_mm) {
-      const QVector3D q = toQt(p);
-      lo = QVector3D(std::min(lo.x(), q.x()), std::min(lo.y(), q.y()), std::min(lo.z(), q.z()));
-      hi = QVector3D(std::max(hi.x(), q.x()), std::max(hi.y(), q.y()), std::max(hi.z(), q.z()));
-    }
-    setViewTarget((lo + hi) / 2.f, std::max(100.f, 1.7f * (hi - lo).length()));
   }
-  const QColor trajectoryColour(0xe0, 0x1b, 0x24);
   for (const auto& t : data.trajectories_base_mm) {
     for (std::size_t i = 1; i < t.size(); ++i) {
-      lines.push_back(toQt(t[i - 1]));
-      lines.push_back(toQt(t[i]));
-      lineColours.insert(lineColours.end(), 2, trajectoryColour);
+      if (!t[i - 1].allFinite() || !t[i].allFinite()) continue;
+      m_segments.push_back({t[i - 1], t[i]});
+      extent.push_back(t[i - 1]);
+      extent.push_back(t[i]);
     }
   }
-  m_surface->set(tri, triColours);
-  m_lines->set(lines, lineColours);
+  if (extent.empty()) {
+    m_centre_base_mm.setZero();
+    m_radius_mm = 0.0;
+  } else {
+    Eigen::Vector3d lo = extent.front(), hi = lo;
+    for (const Eigen::Vector3d& p : extent) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    m_centre_base_mm = (lo + hi) / 2.0;
+    m_radius_mm = std::max(1.0, (hi - lo).norm() / 2.0);
+  }
+  update();
+}
+
+void ManifoldSurfaceView::setOrientation(double azimuth_deg, double elevation_deg) {
+  if (!std::isfinite(azimuth_deg) || !std::isfinite(elevation_deg)) return;
+  m_azimuth_deg = std::remainder(azimuth_deg, 360.0);
+  m_elevation_deg = std::clamp(elevation_deg, -kMaxElevation_deg, kMaxElevation_deg);
+  update();
+}
+
+void ManifoldSurfaceView::setZoom(double zoom) {
+  if (!std::isfinite(zoom)) return;
+  m_zoom = std::clamp(zoom, kMinZoom, kMaxZoom);
+  update();
+}
+
+void ManifoldSurfaceView::resetView() {
+  m_zoom = 1.0;
+  setOrientation(kDefaultAzimuth_deg, kDefaultElevation_deg);
+}
+
+ManifoldSurfaceView::Basis ManifoldSurfaceView::basis() const {
+  const double az = degToRad(m_azimuth_deg), el = degToRad(m_elevation_deg);
+  Basis b;
+  b.toViewer = Eigen::Vector3d(std::cos(el) * std::cos(az), -std::cos(el) * std::sin(az),
+                               std::sin(el));
+  // |elevation| ≤ 89°, so toViewer is never parallel to z.
+  b.right = Eigen::Vector3d::UnitZ().cross(b.toViewer).normalized();
+  b.up = b.toViewer.cross(b.right).normalized();
+  return b;
+}
+
+double ManifoldSurfaceView::scale() const {
+  const double fit = m_radius_mm > 0.0 ? 0.46 * std::min(width(), height()) / m_radius_mm : 1.0;
+  return fit * m_zoom;
+}
+
+QPointF ManifoldSurfaceView::project(const Eigen::Vector3d& p_base_mm) const {
+  const Basis b = basis();
+  const Eigen::Vector3d d = p_base_mm - m_centre_base_mm;
+  const double s = scale();
+  return {width() / 2.0 + s * d.dot(b.right), height() / 2.0 - s * d.dot(b.up)};
+}
+
+void ManifoldSurfaceView::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), kBackground);
+  p.setRenderHint(QPainter::Antialiasing);
+
+  if (m_quads.empty() && m_segments.empty()) {
+    p.setPen(QColor(0x6b, 0x6b, 0x6b));
+    p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap,
+               tr("The PM surface appears here once the axes are estimated."));
+    return;
+  }
+
+  const Basis b = basis();
+  const double s = scale();
+  const double cx = width() / 2.0, cy = height() / 2.0;
+  auto px = [&](const Eigen::Vector3d& q) {
+    const Eigen::Vector3d d = q - m_centre_base_mm;
+    return QPointF(cx + s * d.dot(b.right), cy - s * d.dot(b.up));
+  };
+  // Light from over the viewer's left shoulder; both faces are lit (the sheet has no inside).
+  const Eigen::Vector3d light = (0.8 * b.toViewer + 0.45 * b.up - 0.3 * b.right).normalized();
+
+  // Painter's algorithm: everything sorted far to near by its centre's depth along toViewer.
+  // The trajectories lie on the surface, so they are lifted towards the viewer by a small
+  // fraction of the surface's size to be drawn over the quads they run on.
+  struct Item {
+    double depth;
+    int index;  // ≥ 0: quad; < 0: segment −1 − index
+  };
+  std::vector<Item> items;
+  items.reserve(m_quads.size() + m_segments.size());
+  for (std::size_t i = 0; i < m_quads.size(); ++i) {
+    const auto& c = m_quads[i].corners_base_mm;
+    items.push_back({((c[0] + c[1] + c[2] + c[3]) / 4.0).dot(b.toViewer), int(i)});
+  }
+  const double lift_mm = 0.03 * m_radius_mm;
+  for (std::size_t i = 0; i < m_segments.size(); ++i) {
+    const Segment& g = m_segments[i];
+    items.push_back({((g.from_base_mm + g.to_base_mm) / 2.0).dot(b.toViewer) + lift_mm,
+                     -1 - int(i)});
+  }
+  std::stable_sort(items.begin(), items.end(),
+                   [](const Item& l, const Item& r) { return l.depth < r.depth; });
+
+  const QPen gridPen(kGrid, 0.6);
+  const QPen trajectoryPen(kTrajectory, 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+  for (const Item& item : items) {
+    if (item.index >= 0) {
+      const Quad& q = m_quads[std::size_t(item.index)];
+      const double shade = 0.45 + 0.55 * std::abs(q.normal_base.dot(light));
+      const QColor fill = QColor::fromRgbF(float(q.colour.redF() * shade),
+                                           float(q.colour.greenF() * shade),
+                                           float(q.colour.blueF() * shade));
+      const QPointF corners[4] = {px(q.corners_base_mm[0]), px(q.corners_base_mm[1]),
+                                  px(q.corners_base_mm[2]), px(q.corners_base_mm[3])};
+      p.setPen(gridPen);
+      p.setBrush(fill);
+      p.drawPolygon(corners, 4);
+    } else {
+      const Segment& g = m_segments[std::size_t(-1 - item.index)];
+      p.setPen(trajectoryPen);
+      p.drawLine(px(g.from_base_mm), px(g.to_base_mm));
+    }
+  }
+
+  // The base frame's axes, bottom left, so the orientation is never a guess.
+  p.setBrush(Qt::NoBrush);
+  const QPointF origin(34, height() - 30);
+  const std::pair<Eigen::Vector3d, QString> axes[] = {{Eigen::Vector3d::UnitX(), QStringLiteral("x")},
+                                                      {Eigen::Vector3d::UnitY(), QStringLiteral("y")},
+                                                      {Eigen::Vector3d::UnitZ(), QStringLiteral("z")}};
+  const QColor axisColours[] = {QColor(0xc0, 0x39, 0x2b), QColor(0x27, 0xae, 0x60),
+                                QColor(0x29, 0x80, 0xb9)};
+  for (int i = 0; i < 3; ++i) {
+    const QPointF tip =
+        origin + QPointF(axes[i].first.dot(b.right), -axes[i].first.dot(b.up)) * 22.0;
+    p.setPen(QPen(axisColours[i], 2.0));
+    p.drawLine(origin, tip);
+    p.drawText(QRectF(tip.x() - 8, tip.y() - 8, 16, 16), Qt::AlignCenter, axes[i].second);
+  }
+  p.setPen(kInk);
+  p.drawText(QPointF(origin.x() - 24, height() - 6), tr("base frame"));
+
+  // A scale bar, bottom right: the projection is orthographic, so it holds everywhere.
+  const double bar_mm = roundLength(110.0 / s);
+  if (bar_mm > 0.0) {
+    const double bar_px = bar_mm * s;
+    const QPointF right(width() - 14, height() - 16);
+    const QPointF left = right - QPointF(bar_px, 0);
+    p.setPen(QPen(kInk, 1.5));
+    p.drawLine(left, right);
+    p.drawLine(left + QPointF(0, -4), left + QPointF(0, 4));
+    p.drawLine(right + QPointF(0, -4), right + QPointF(0, 4));
+    p.drawText(QRectF(left.x(), right.y() - 20, bar_px, 16), Qt::AlignCenter,
+               tr("%1 mm").arg(QLocale().toString(bar_mm, 'g', 3)));
+  }
+  if (hasFocus()) {
+    p.setPen(QPen(palette().color(QPalette::Highlight), 2.0));
+    p.drawRect(rect().adjusted(1, 1, -1, -1));
+  }
+}
+
+void ManifoldSurfaceView::mousePressEvent(QMouseEvent* event) {
+  if (event->button() == Qt::LeftButton) m_dragFrom = event->position();
+  QWidget::mousePressEvent(event);
+}
+
+void ManifoldSurfaceView::mouseMoveEvent(QMouseEvent* event) {
+  if (!(event->buttons() & Qt::LeftButton)) return;
+  const QPointF delta = event->position() - m_dragFrom;
+  m_dragFrom = event->position();
+  // Half a degree per pixel: across the widget is about a half turn.
+  setOrientation(m_azimuth_deg + 0.5 * delta.x(), m_elevation_deg + 0.5 * delta.y());
+}
+
+void ManifoldSurfaceView::mouseDoubleClickEvent(QMouseEvent* event) {
+  if (event->button() == Qt::LeftButton) resetView();
+}
+
+void ManifoldSurfaceView::wheelEvent(QWheelEvent* event) {
+  const double steps = event->angleDelta().y() / 120.0;
+  setZoom(m_zoom * std::pow(1.15, steps));
+  event->accept();
+}
+
+void ManifoldSurfaceView::keyPressEvent(QKeyEvent* event) {
+  constexpr double kStep_deg = 10.0;
+  switch (event->key()) {
+    case Qt::Key_Left:
+      setOrientation(m_azimuth_deg - kStep_deg, m_elevation_deg);
+      break;
+    case Qt::Key_Right:
+      setOrientation(m_azimuth_deg + kStep_deg, m_elevation_deg);
+      break;
+    case Qt::Key_Up:
+      setOrientation(m_azimuth_deg, m_elevation_deg + kStep_deg);
+      break;
+    case Qt::Key_Down:
+      setOrientation(m_azimuth_deg, m_elevation_deg - kStep_deg);
+      break;
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+      setZoom(m_zoom * 1.25);
+      break;
+    case Qt::Key_Minus:
+      setZoom(m_zoom / 1.25);
+      break;
+    case Qt::Key_Home:
+      resetView();
+      break;
+    default:
+      QWidget::keyPressEvent(event);
+      return;
+  }
+  event->accept();
 }
 
 }  // namespace turmell::ui
