@@ -614,12 +614,14 @@ void SessionController::newPatient() {
   storage::Patient p;
   p.name = name;
   p.identifier = identifier;
-  const storage::WriteResult r = m_records->addPatient(p);
+  // Through the model: one row is inserted (a full reload of a large clinic's list would
+  // block the UI).
+  if (m_modelRecords != m_records.get()) reloadPatients();  // models over these records
+  const storage::WriteResult r = m_patientModel->addPatient(p);
   if (!r) {
     m_window.notice()->showNotice(r.error, ui::NoticeBar::Level::Error);
     return;
   }
-  reloadPatients();
   selectPatient(r.id);
 }
 
@@ -1000,7 +1002,8 @@ void SessionController::runDemo() {
     p.name = tr("Demo Patient");
     p.identifier = QStringLiteral("DEMO-0001");
     p.height_mm = 1750.0;
-    const storage::WriteResult r = m_records->addPatient(p);
+    if (m_modelRecords != m_records.get()) reloadPatients();  // models over these records
+    const storage::WriteResult r = m_patientModel->addPatient(p);
     if (!r) {
       m_window.notice()->showNotice(r.error, ui::NoticeBar::Level::Error);
       emit demoFinished(false);
@@ -1008,7 +1011,6 @@ void SessionController::runDemo() {
     }
     patient = m_records->patient(r.id);
   }
-  reloadPatients();
   if (m_patientModel) {
     const QModelIndex source = m_patientModel->index(m_patientModel->rowOf(patient->id), 0);
     const QModelIndex row = m_patients.mapFromSource(source);
