@@ -789,14 +789,6 @@
         <translation>Error (mm)</translation>
     </message>
     <message>
-        <source>● All wires steady</source>
-        <translation>● Todos los cables estables</translation>
-    </message>
-    <message>
-        <source>○ Waiting for all wires to be steady…</source>
-        <translation>○ Esperando a que todos los cables estén estables…</translation>
-    </message>
-    <message>
         <source>Pass: largest wire error %1 mm (limit %2 mm), largest vertex error %3 mm.</source>
         <translation>Correcta: mayor error de cable %1 mm (límite %2 mm), mayor error de vértice %3 mm.</translation>
     </message>
@@ -1413,6 +1405,22 @@
         <source>3D view of the platform centre manifold</source>
         <translation>Vista 3D de la variedad del centro de la plataforma</translation>
     </message>
+    <message>
+        <source>Drag or use the arrow keys to turn, the wheel or +/− to zoom, double-click or Home to reset the view.</source>
+        <translation>Arrastre o use las flechas para girar, la rueda o +/− para ampliar, doble clic o Inicio para restablecer la vista.</translation>
+    </message>
+    <message>
+        <source>The PM surface appears here once the axes are estimated.</source>
+        <translation>La superficie de PM aparece aquí una vez estimados los ejes.</translation>
+    </message>
+    <message>
+        <source>base frame</source>
+        <translation>sistema de la base</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
 </context>
 <context>
     <name>turmell::ui::NoticeBar</name>
@@ -1560,14 +1568,6 @@
     <message>
         <source>Pose residual (mm)</source>
         <translation>Residuo de la pose (mm)</translation>
-    </message>
-    <message>
-        <source>● All wires steady</source>
-        <translation>● Todos los cables estables</translation>
-    </message>
-    <message>
-        <source>○ Waiting for all wires to be steady…</source>
-        <translation>○ Esperando a que todos los cables estén estables…</translation>
     </message>
     <message>
         <source>Attached: RMS residual %1 mm, largest %2 mm (limit %3 mm).</source>
@@ -1985,6 +1985,17 @@
     <message>
         <source>Link lost, reconnecting to %1…</source>
         <translation>Enlace perdido, reconectando a %1…</translation>
+    </message>
+</context>
+<context>
+    <name>turmell::ui::SteadyReadingPage</name>
+    <message>
+        <source>● All wires steady</source>
+        <translation>● Todos los cables estables</translation>
+    </message>
+    <message>
+        <source>○ Waiting for all wires to be steady…</source>
+        <translation>○ Esperando a que todos los cables estén estables…</translation>
     </message>
 </context>
 </TS>
