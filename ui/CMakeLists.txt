@@ -52,7 +52,9 @@ target_sources(turmell_ui PRIVATE
   src/Scene3D.h
   src/Scene3DWidget.cpp
   src/SettingsDialog.cpp
-  src/StatusBanner.cpp)
+  src/StatusBanner.cpp
+  src/SteadyReadingPage.cpp
+  src/SteadyReadingPage.h)
 
 # The Spanish translation, embedded as :/i18n/turmell_es.qm by turmell_report (the CLI's reports
 # need it too); turmell_ui carries it by linking turmell_report. English is the source language.

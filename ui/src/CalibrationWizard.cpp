@@ -14,15 +14,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "SteadyReadingPage.h"
 #include "turmell/storage/CalibrationInUse.h"
 
 namespace turmell::ui {
 
 namespace {
-
-const char* const kOk = "color: #1b5e20; font-weight: bold;";
-const char* const kBad = "color: #b71c1c; font-weight: bold;";
-const char* const kWait = "color: #8a5a00;";
 
 QString mm(double v, int decimals = 1) { return QLocale().toString(v, 'f', decimals); }
 
@@ -98,14 +95,14 @@ class CalibrationIntroPage : public QWizardPage {
 
 // ---------------------------------------------------------------------------------------------
 
-class CalibrationWirePage : public QWizardPage {
+class CalibrationWirePage : public SteadyReadingPage {
  public:
   // Two readings closer than this (≈ 1 mm) at different gauge marks: the wire was not moved.
   static constexpr double kSameReading_counts = 2.0;
 
   CalibrationWirePage(CalibrationWizard* wizard, CalibrationOutcome& outcome, int wire,
                       const QVector<double>& lengths)
-      : QWizardPage(wizard),
+      : SteadyReadingPage(wizard, wizard->source()),
         m_wizard(wizard),
         m_outcome(outcome),
         m_wire(wire),
@@ -139,21 +136,10 @@ class CalibrationWirePage : public QWizardPage {
     m_target->setFont(big);
     layout->addWidget(m_target);
 
-    auto* row = new QHBoxLayout;
-    m_steady = new QLabel(this);
-    m_steady->setObjectName(QStringLiteral("steadyIndicator"));
+    m_record = actionButton(CalibrationWizard::tr("&Record point"), QStringLiteral("recordPoint"));
+    m_redo = actionButton(CalibrationWizard::tr("Re&do wire"), QStringLiteral("redoWire"));
+    m_steady = addSteadyRow(layout, QStringLiteral("steadyIndicator"), {m_record, m_redo});
     m_steady->setMinimumWidth(260);
-    row->addWidget(m_steady, 1);
-    m_record = new QPushButton(CalibrationWizard::tr("&Record point"), this);
-    m_record->setObjectName(QStringLiteral("recordPoint"));
-    m_record->setDefault(false);
-    m_record->setAutoDefault(false);
-    row->addWidget(m_record);
-    m_redo = new QPushButton(CalibrationWizard::tr("Re&do wire"), this);
-    m_redo->setObjectName(QStringLiteral("redoWire"));
-    m_redo->setAutoDefault(false);
-    row->addWidget(m_redo);
-    layout->addLayout(row);
 
     m_table = makeTable(
         {CalibrationWizard::tr("Gauge length (mm)"), CalibrationWizard::tr("Filtered counts"),
@@ -175,16 +161,10 @@ class CalibrationWirePage : public QWizardPage {
       if (parsed) m_lengths = *parsed;
       updateTarget();
     });
-    connect(&wizard->source(), &CalibrationSource::readingReady, this,
-            [this](const acquisition::SteadyReading& r) {
-              if (m_wizard->currentPage() != this) return;
-              m_reading = r;
-              updateSteady();
-            });
   }
 
   void initializePage() override {
-    m_reading.reset();
+    forgetReading();
     updateTarget();
     m_wizard->source().start();
     updateSteady();
@@ -197,6 +177,8 @@ class CalibrationWirePage : public QWizardPage {
   }
 
  private:
+  void readingChanged() override { updateSteady(); }
+
   QString lengthsText() const {
     QStringList parts;
     for (double l : m_lengths) parts << QLocale::c().toString(l, 'g', 6);
@@ -240,17 +222,18 @@ class CalibrationWirePage : public QWizardPage {
   }
 
   void updateSteady() {
-    const bool steady = m_reading && m_reading->steady[std::size_t(m_wire)];
-    if (!m_reading || m_reading->samples == 0) {
+    const auto& r = reading();
+    const bool steady = r && r->steady[std::size_t(m_wire)];
+    if (!r || r->samples == 0) {
       m_steady->setText(CalibrationWizard::tr("Waiting for readings…"));
       m_steady->setStyleSheet(QString::fromLatin1(kWait));
     } else if (steady) {
-      m_steady->setText(CalibrationWizard::tr("● Steady: %1 counts")
-                            .arg(mm(m_reading->counts[std::size_t(m_wire)], 2)));
+      m_steady->setText(
+          CalibrationWizard::tr("● Steady: %1 counts").arg(mm(r->counts[std::size_t(m_wire)], 2)));
       m_steady->setStyleSheet(QString::fromLatin1(kOk));
     } else {
       m_steady->setText(CalibrationWizard::tr("○ Not steady yet (±%1 counts): hold still")
-                            .arg(mm(m_reading->std_counts[std::size_t(m_wire)], 2)));
+                            .arg(mm(r->std_counts[std::size_t(m_wire)], 2)));
       m_steady->setStyleSheet(QString::fromLatin1(kWait));
     }
     m_record->setEnabled(steady && nextLength().has_value());
@@ -259,8 +242,8 @@ class CalibrationWirePage : public QWizardPage {
 
   void record() {
     const std::optional<double> next = nextLength();
-    if (!m_reading || !m_reading->steady[std::size_t(m_wire)] || !next) return;
-    const double counts = m_reading->counts[std::size_t(m_wire)];
+    if (!reading() || !reading()->steady[std::size_t(m_wire)] || !next) return;
+    const double counts = reading()->counts[std::size_t(m_wire)];
     for (const device::CalibrationPoint& p : points()) {
       if (std::abs(p.counts - counts) < kSameReading_counts &&
           std::abs(p.length_mm - *next) >= 1.0) {
@@ -277,7 +260,7 @@ class CalibrationWirePage : public QWizardPage {
     updateTable();
     updateTarget();
     // The next point needs a steady window that starts after this one.
-    m_reading.reset();
+    forgetReading();
     m_wizard->source().start();
     updateSteady();
     emit completeChanged();
@@ -327,7 +310,7 @@ class CalibrationWirePage : public QWizardPage {
     points().clear();
     m_outcome.fits[std::size_t(m_wire)].reset();
     m_status->clear();
-    m_reading.reset();
+    forgetReading();
     updateTable();
     updateTarget();
     m_wizard->source().start();
@@ -354,7 +337,6 @@ class CalibrationWirePage : public QWizardPage {
   int m_wire;
   QVector<double> m_lengths;
   bool m_lengthsValid = true;
-  std::optional<acquisition::SteadyReading> m_reading;
   QLineEdit* m_lengthsEdit = nullptr;
   QLabel* m_target = nullptr;
   QLabel* m_steady = nullptr;
@@ -366,10 +348,10 @@ class CalibrationWirePage : public QWizardPage {
 
 // ---------------------------------------------------------------------------------------------
 
-class CalibrationImuPage : public QWizardPage {
+class CalibrationImuPage : public SteadyReadingPage {
  public:
   CalibrationImuPage(CalibrationWizard* wizard, CalibrationOutcome& outcome)
-      : QWizardPage(wizard), m_wizard(wizard), m_outcome(outcome) {
+      : SteadyReadingPage(wizard, wizard->source()), m_wizard(wizard), m_outcome(outcome) {
     setTitle(CalibrationWizard::tr("IMUs at rest"));
     setSubTitle(
         CalibrationWizard::tr("Keep the device completely still on the table: both "
@@ -379,9 +361,7 @@ class CalibrationImuPage : public QWizardPage {
     m_live = wrapped(QString(), this);
     m_live->setObjectName(QStringLiteral("imuLive"));
     layout->addWidget(m_live);
-    m_check = new QPushButton(CalibrationWizard::tr("&Check the IMUs"), this);
-    m_check->setObjectName(QStringLiteral("checkImu"));
-    m_check->setAutoDefault(false);
+    m_check = actionButton(CalibrationWizard::tr("&Check the IMUs"), QStringLiteral("checkImu"));
     auto* row = new QHBoxLayout;
     row->addWidget(m_check);
     row->addStretch(1);
@@ -397,18 +377,12 @@ class CalibrationImuPage : public QWizardPage {
     m_status->setObjectName(QStringLiteral("imuStatus"));
     layout->addWidget(m_status);
     connect(m_check, &QPushButton::clicked, this, [this] { check(); });
-    connect(&wizard->source(), &CalibrationSource::readingReady, this,
-            [this](const acquisition::SteadyReading& r) {
-              if (m_wizard->currentPage() != this) return;
-              m_reading = r;
-              updateLive();
-            });
   }
 
   void initializePage() override {
     m_wizard->source().simulateJig(std::nullopt, 0.0);
     m_wizard->source().start();
-    m_reading.reset();
+    forgetReading();
     updateLive();
     m_check->setFocus();
   }
@@ -418,32 +392,36 @@ class CalibrationImuPage : public QWizardPage {
   }
 
  private:
+  void readingChanged() override { updateLive(); }
+
   static QString imuName(int k) {
     return k == 0 ? CalibrationWizard::tr("IMU1 (base)") : CalibrationWizard::tr("IMU2 (platform)");
   }
 
   void updateLive() {
-    if (!m_reading || m_reading->samples == 0) {
+    const auto& r = reading();
+    if (!r || r->samples == 0) {
       m_live->setText(CalibrationWizard::tr("Waiting for readings…"));
       m_check->setEnabled(false);
       return;
     }
     QStringList lines;
     for (int k = 0; k < 2; ++k) {
-      const acquisition::ImuWindow& w = m_reading->imu[std::size_t(k)];
+      const acquisition::ImuWindow& w = r->imu[std::size_t(k)];
       lines << CalibrationWizard::tr("%1: |a| %2 g, gyro %3 °/s")
                    .arg(imuName(k), mm(w.accelMean_g.norm(), 3), vec(w.gyroMean_dps, 2));
     }
     m_live->setText(lines.join(QStringLiteral("<br>")));
-    m_check->setEnabled(m_reading->full());
+    m_check->setEnabled(r->full());
   }
 
   void check() {
-    if (!m_reading || !m_reading->full()) return;
+    const auto& r = reading();
+    if (!r || !r->full()) return;
     QStringList problems;
     for (int k = 0; k < 2; ++k) {
       const auto i = std::size_t(k);
-      m_outcome.imu[i] = device::checkImuAtRest(m_reading->accel_g[i], m_reading->gyro_dps[i]);
+      m_outcome.imu[i] = device::checkImuAtRest(r->accel_g[i], r->gyro_dps[i]);
       const device::ImuCheck& c = *m_outcome.imu[i];
       m_table->setItem(k, 0, cell(imuName(k)));
       m_table->setItem(k, 1, cell(mm(c.gravity_g, 3)));
@@ -471,7 +449,6 @@ class CalibrationImuPage : public QWizardPage {
 
   CalibrationWizard* m_wizard;
   CalibrationOutcome& m_outcome;
-  std::optional<acquisition::SteadyReading> m_reading;
   QLabel* m_live = nullptr;
   QPushButton* m_check = nullptr;
   QTableWidget* m_table = nullptr;
@@ -480,25 +457,18 @@ class CalibrationImuPage : public QWizardPage {
 
 // ---------------------------------------------------------------------------------------------
 
-class CalibrationVerifyPage : public QWizardPage {
+class CalibrationVerifyPage : public SteadyReadingPage {
  public:
   CalibrationVerifyPage(CalibrationWizard* wizard, CalibrationOutcome& outcome)
-      : QWizardPage(wizard), m_wizard(wizard), m_outcome(outcome) {
+      : SteadyReadingPage(wizard, wizard->source()), m_wizard(wizard), m_outcome(outcome) {
     setTitle(CalibrationWizard::tr("Verification at the home pose"));
     setSubTitle(
         CalibrationWizard::tr("All wires on the platform, the platform in its home "
                               "position: the lengths read with the new calibration are "
                               "compared with the device's design (paper Table 3)."));
     auto* layout = new QVBoxLayout(this);
-    auto* row = new QHBoxLayout;
-    m_steady = new QLabel(this);
-    m_steady->setObjectName(QStringLiteral("verifySteady"));
-    row->addWidget(m_steady, 1);
-    m_verify = new QPushButton(CalibrationWizard::tr("&Verify"), this);
-    m_verify->setObjectName(QStringLiteral("verify"));
-    m_verify->setAutoDefault(false);
-    row->addWidget(m_verify);
-    layout->addLayout(row);
+    m_verify = actionButton(CalibrationWizard::tr("&Verify"), QStringLiteral("verify"));
+    m_steady = addSteadyRow(layout, QStringLiteral("verifySteady"), {m_verify});
     m_table = makeTable({CalibrationWizard::tr("Wire"), CalibrationWizard::tr("Measured (mm)"),
                          CalibrationWizard::tr("Design (mm)"), CalibrationWizard::tr("Error (mm)")},
                         this);
@@ -508,19 +478,13 @@ class CalibrationVerifyPage : public QWizardPage {
     m_status->setObjectName(QStringLiteral("verifyStatus"));
     layout->addWidget(m_status);
     connect(m_verify, &QPushButton::clicked, this, [this] { verify(); });
-    connect(&wizard->source(), &CalibrationSource::readingReady, this,
-            [this](const acquisition::SteadyReading& r) {
-              if (m_wizard->currentPage() != this) return;
-              m_reading = r;
-              updateSteady();
-            });
   }
 
   void initializePage() override {
     m_wizard->source().simulateJig(std::nullopt, 0.0);
     m_wizard->source().start();
     m_outcome.calibratedProfile = device::applyCalibration(m_wizard->profile(), m_outcome.fits);
-    m_reading.reset();
+    forgetReading();
     updateSteady();
     m_verify->setFocus();
   }
@@ -528,17 +492,12 @@ class CalibrationVerifyPage : public QWizardPage {
   bool isComplete() const override { return m_outcome.verification && m_outcome.verification->ok; }
 
  private:
-  void updateSteady() {
-    const bool steady = m_reading && m_reading->allSteady();
-    m_steady->setText(steady ? CalibrationWizard::tr("● All wires steady")
-                             : CalibrationWizard::tr("○ Waiting for all wires to be steady…"));
-    m_steady->setStyleSheet(QString::fromLatin1(steady ? kOk : kWait));
-    m_verify->setEnabled(steady);
-  }
+  void readingChanged() override { updateSteady(); }
+  void updateSteady() { showAllWiresSteady(m_steady, m_verify); }
 
   void verify() {
-    if (!m_reading || !m_reading->allSteady()) return;
-    m_outcome.verification = device::verifyAtHome(m_outcome.calibratedProfile, m_reading->counts);
+    if (!allWiresSteady()) return;
+    m_outcome.verification = device::verifyAtHome(m_outcome.calibratedProfile, reading()->counts);
     const device::HomeVerification& v = *m_outcome.verification;
     m_table->setRowCount(device::kSensorCount);
     for (int i = 0; i < device::kSensorCount; ++i) {
@@ -568,7 +527,6 @@ class CalibrationVerifyPage : public QWizardPage {
 
   CalibrationWizard* m_wizard;
   CalibrationOutcome& m_outcome;
-  std::optional<acquisition::SteadyReading> m_reading;
   QLabel* m_steady = nullptr;
   QPushButton* m_verify = nullptr;
   QTableWidget* m_table = nullptr;

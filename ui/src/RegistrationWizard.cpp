@@ -12,16 +12,13 @@
 #include <cmath>
 #include <vector>
 
+#include "SteadyReadingPage.h"
 #include "turmell/kinematics/AnkleModel.h"
 #include "turmell/ui/PlatformView.h"
 
 namespace turmell::ui {
 
 namespace {
-
-const char* const kOk = "color: #1b5e20; font-weight: bold;";
-const char* const kBad = "color: #b71c1c; font-weight: bold;";
-const char* const kWait = "color: #8a5a00;";
 
 QString num(double v, int decimals = 1) { return QLocale().toString(v, 'f', decimals); }
 
@@ -88,10 +85,13 @@ class RegistrationIntroPage : public QWizardPage {
 
 // ---------------------------------------------------------------------------------------------
 
-class RegistrationTipPage : public QWizardPage {
+class RegistrationTipPage : public SteadyReadingPage {
  public:
   RegistrationTipPage(RegistrationWizard* wizard, RegistrationOutcome& outcome, bool medial)
-      : QWizardPage(wizard), m_wizard(wizard), m_outcome(outcome), m_medial(medial) {
+      : SteadyReadingPage(wizard, wizard->source()),
+        m_wizard(wizard),
+        m_outcome(outcome),
+        m_medial(medial) {
     setTitle(medial ? RegistrationWizard::tr("Most medial malleolus point (MMP)")
                     : RegistrationWizard::tr("Most lateral malleolus point (MLP)"));
     setSubTitle(medial ? RegistrationWizard::tr("Place the reference tip on the most medial "
@@ -101,21 +101,11 @@ class RegistrationTipPage : public QWizardPage {
                                                 "point of the lateral malleolus and hold it "
                                                 "still."));
     auto* layout = new QVBoxLayout(this);
-    auto* row = new QHBoxLayout;
-    m_steady = new QLabel(this);
-    m_steady->setObjectName(QStringLiteral("tipSteady"));
-    row->addWidget(m_steady, 1);
-    m_record = new QPushButton(
+    m_record = actionButton(
         medial ? RegistrationWizard::tr("&Record MMP") : RegistrationWizard::tr("&Record MLP"),
-        this);
-    m_record->setObjectName(QStringLiteral("recordTip"));
-    m_record->setAutoDefault(false);
-    row->addWidget(m_record);
-    m_redo = new QPushButton(RegistrationWizard::tr("Re&do"), this);
-    m_redo->setObjectName(QStringLiteral("redoTip"));
-    m_redo->setAutoDefault(false);
-    row->addWidget(m_redo);
-    layout->addLayout(row);
+        QStringLiteral("recordTip"));
+    m_redo = actionButton(RegistrationWizard::tr("Re&do"), QStringLiteral("redoTip"));
+    m_steady = addSteadyRow(layout, QStringLiteral("tipSteady"), {m_record, m_redo});
     m_point = wrapped(QString(), this);
     m_point->setObjectName(QStringLiteral("tipPoint"));
     QFont big = m_point->font();
@@ -128,19 +118,13 @@ class RegistrationTipPage : public QWizardPage {
     layout->addStretch(1);
     connect(m_record, &QPushButton::clicked, this, [this] { record(); });
     connect(m_redo, &QPushButton::clicked, this, [this] { redo(); });
-    connect(&wizard->source(), &CalibrationSource::readingReady, this,
-            [this](const acquisition::SteadyReading& r) {
-              if (m_wizard->currentPage() != this) return;
-              m_reading = r;
-              updateSteady();
-            });
   }
 
   void initializePage() override {
     if (!m_medial) recomputeRegistration();  // the MMP may have been redone meanwhile
     m_wizard->source().simulateTip(m_medial ? SimulatedTip::Mmp : SimulatedTip::Mlp);
     m_wizard->source().start();
-    m_reading.reset();
+    forgetReading();
     showTip();
     updateSteady();
     m_record->setFocus();
@@ -154,6 +138,8 @@ class RegistrationTipPage : public QWizardPage {
   }
 
  private:
+  void readingChanged() override { updateSteady(); }
+
   std::optional<analysis::ReferenceTip>& tip() {
     return m_medial ? m_outcome.mmpTip : m_outcome.mlpTip;
   }
@@ -162,16 +148,16 @@ class RegistrationTipPage : public QWizardPage {
   }
 
   bool steady() const {
-    if (!m_reading) return false;
+    if (!reading()) return false;
     for (int i : moduleAWires(m_wizard->profile())) {
-      if (!m_reading->steady[std::size_t(i)]) return false;
+      if (!reading()->steady[std::size_t(i)]) return false;
     }
     return true;
   }
 
   void updateSteady() {
     const bool s = steady();
-    if (!m_reading || m_reading->samples == 0) {
+    if (!reading() || reading()->samples == 0) {
       m_steady->setText(RegistrationWizard::tr("Waiting for readings…"));
       m_steady->setStyleSheet(QString::fromLatin1(kWait));
     } else {
@@ -185,7 +171,7 @@ class RegistrationTipPage : public QWizardPage {
 
   void record() {
     if (!steady()) return;
-    const device::WireLengths lengths = m_wizard->profile().lengthsFromCounts(m_reading->counts);
+    const device::WireLengths lengths = m_wizard->profile().lengthsFromCounts(reading()->counts);
     tip() = analysis::trilaterateReferenceTip(m_wizard->profile(), lengths, 'A');
     if (m_medial) {
       m_outcome.registration.reset();
@@ -209,7 +195,7 @@ class RegistrationTipPage : public QWizardPage {
     tip().reset();
     m_outcome.registration.reset();
     m_wizard->source().start();
-    m_reading.reset();
+    forgetReading();
     showTip();
     updateSteady();
     emit completeChanged();
@@ -277,7 +263,6 @@ class RegistrationTipPage : public QWizardPage {
   RegistrationWizard* m_wizard;
   RegistrationOutcome& m_outcome;
   bool m_medial;
-  std::optional<acquisition::SteadyReading> m_reading;
   QLabel* m_steady = nullptr;
   QPushButton* m_record = nullptr;
   QPushButton* m_redo = nullptr;
@@ -287,24 +272,18 @@ class RegistrationTipPage : public QWizardPage {
 
 // ---------------------------------------------------------------------------------------------
 
-class RegistrationAttachmentPage : public QWizardPage {
+class RegistrationAttachmentPage : public SteadyReadingPage {
  public:
   RegistrationAttachmentPage(RegistrationWizard* wizard, RegistrationOutcome& outcome)
-      : QWizardPage(wizard), m_wizard(wizard), m_outcome(outcome) {
+      : SteadyReadingPage(wizard, wizard->source()), m_wizard(wizard), m_outcome(outcome) {
     setTitle(RegistrationWizard::tr("Platform attachment"));
     setSubTitle(
         RegistrationWizard::tr("Re-attach module A's reference point (its apex) to the "
                                "platform; the pose of all seven wires is checked."));
     auto* layout = new QVBoxLayout(this);
-    auto* row = new QHBoxLayout;
-    m_steady = new QLabel(this);
-    m_steady->setObjectName(QStringLiteral("attachSteady"));
-    row->addWidget(m_steady, 1);
-    m_check = new QPushButton(RegistrationWizard::tr("&Check attachment"), this);
-    m_check->setObjectName(QStringLiteral("checkAttachment"));
-    m_check->setAutoDefault(false);
-    row->addWidget(m_check);
-    layout->addLayout(row);
+    m_check = actionButton(RegistrationWizard::tr("&Check attachment"),
+                           QStringLiteral("checkAttachment"));
+    m_steady = addSteadyRow(layout, QStringLiteral("attachSteady"), {m_check});
     m_table = new QTableWidget(0, 2, this);
     m_table->setObjectName(QStringLiteral("attachTable"));
     m_table->setHorizontalHeaderLabels(
@@ -317,18 +296,12 @@ class RegistrationAttachmentPage : public QWizardPage {
     m_status->setObjectName(QStringLiteral("attachStatus"));
     layout->addWidget(m_status);
     connect(m_check, &QPushButton::clicked, this, [this] { check(); });
-    connect(&wizard->source(), &CalibrationSource::readingReady, this,
-            [this](const acquisition::SteadyReading& r) {
-              if (m_wizard->currentPage() != this) return;
-              m_reading = r;
-              updateSteady();
-            });
   }
 
   void initializePage() override {
     m_wizard->source().simulateTip(SimulatedTip::Attached);
     m_wizard->source().start();
-    m_reading.reset();
+    forgetReading();
     updateSteady();
     m_check->setFocus();
   }
@@ -336,17 +309,12 @@ class RegistrationAttachmentPage : public QWizardPage {
   bool isComplete() const override { return m_outcome.attachment && m_outcome.attachment->ok; }
 
  private:
-  void updateSteady() {
-    const bool s = m_reading && m_reading->allSteady();
-    m_steady->setText(s ? RegistrationWizard::tr("● All wires steady")
-                        : RegistrationWizard::tr("○ Waiting for all wires to be steady…"));
-    m_steady->setStyleSheet(QString::fromLatin1(s ? kOk : kWait));
-    m_check->setEnabled(s);
-  }
+  void readingChanged() override { updateSteady(); }
+  void updateSteady() { showAllWiresSteady(m_steady, m_check); }
 
   void check() {
-    if (!m_reading || !m_reading->allSteady()) return;
-    const device::WireLengths lengths = m_wizard->profile().lengthsFromCounts(m_reading->counts);
+    if (!allWiresSteady()) return;
+    const device::WireLengths lengths = m_wizard->profile().lengthsFromCounts(reading()->counts);
     m_outcome.attachment = analysis::checkAttachment(m_wizard->profile(), lengths);
     const analysis::AttachmentCheck& a = *m_outcome.attachment;
     m_table->setRowCount(device::kSensorCount);
@@ -375,7 +343,6 @@ class RegistrationAttachmentPage : public QWizardPage {
 
   RegistrationWizard* m_wizard;
   RegistrationOutcome& m_outcome;
-  std::optional<acquisition::SteadyReading> m_reading;
   QLabel* m_steady = nullptr;
   QPushButton* m_check = nullptr;
   QTableWidget* m_table = nullptr;
