@@ -13,44 +13,11 @@
 #include "turmell/acquisition/DeviceLink.h"
 #include "turmell/acquisition/SerialTransport.h"
 #include "turmell/acquisition/SimulatedTransport.h"
+#include "turmell/session/SampleRecords.h"
 #include "turmell/storage/CaptureWriter.h"
 #include "turmell/storage/ClinicalRecords.h"
 
 namespace turmell::cli {
-namespace {
-
-constexpr double kStandardGravity_mps2 = 9.80665;
-
-storage::RawSample toRecord(const acquisition::Sample& s) {
-  storage::RawSample r;
-  r.deviceSequence = static_cast<qint64>(s.frameNumber);
-  r.deviceTime_us = static_cast<qint64>(s.deviceTime_us);
-  r.hostTime_ms = s.hostTime_us / 1000;
-  for (std::size_t i = 0; i < r.counts.size() && i < s.rawCounts.size(); ++i)
-    r.counts[i] = s.rawCounts[i];
-  r.imu1Accel_mps2 = s.accel_g[0] * kStandardGravity_mps2;
-  r.imu2Accel_mps2 = s.accel_g[1] * kStandardGravity_mps2;
-  r.imu1Gyro_dps = s.gyro_dps[0];
-  r.imu2Gyro_dps = s.gyro_dps[1];
-  r.rawFrame = QByteArray(reinterpret_cast<const char*>(s.rawFrame.data()),
-                          static_cast<qsizetype>(s.rawFrame.size()));
-  return r;
-}
-
-storage::PoseRecord toPose(const acquisition::Sample& s) {
-  storage::PoseRecord p;
-  p.deviceSequence = static_cast<qint64>(s.frameNumber);
-  p.hostTime_ms = s.hostTime_us / 1000;
-  p.A_mm = s.vertices_base.A;
-  p.B_mm = s.vertices_base.B;
-  p.C_mm = s.vertices_base.C;
-  p.frame = QStringLiteral("base");
-  p.status = s.poseOk ? storage::PoseStatus::Ok : storage::PoseStatus::NoSolution;
-  p.rms_mm = s.fit_mm;
-  return p;
-}
-
-}  // namespace
 
 int runCapture(const QStringList& arguments) {
   const QString command = QStringLiteral("capture");
@@ -210,8 +177,9 @@ int runCapture(const QStringList& arguments) {
       [&](const QString& m) { printError(command, QStringLiteral("device: %1").arg(m)); });
   QObject::connect(&link, &acquisition::DeviceLink::sampleReady, &loop,
                    [&](const acquisition::Sample& s) {
-                     writer.push(toRecord(s));
-                     writer.push(toPose(s));
+                     const session::SampleRecords r = session::toRecords(s);
+                     writer.push(r.raw);
+                     writer.push(r.pose);
                    });
   link.setTransport(transport.get());
   transport->open();

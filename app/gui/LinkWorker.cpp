@@ -11,12 +11,12 @@
 #include "turmell/analysis/TrialQuality.h"
 #include "turmell/analysis/TwoAxisModel.h"
 #include "turmell/geometry/Units.h"
+#include "turmell/session/SampleRecords.h"
 
 namespace turmell::app {
 
 namespace {
 
-constexpr double kStandardGravity = 9.80665;
 constexpr double kHighResidual_mm = 2.0;  // a wire whose length the pose misses by more
 constexpr int kTrailSamples = 400;        // 2 s at 200 Hz
 constexpr int kTrailStep = 4;
@@ -365,26 +365,9 @@ void LinkWorker::onSample(const acquisition::Sample& s) {
       m_residuals.push_back(std::sqrt(sum / device::kSensorCount));
     }
     if (m_writer) {
-      storage::RawSample raw;
-      raw.deviceSequence = static_cast<qint64>(s.frameNumber);
-      raw.deviceTime_us = static_cast<qint64>(s.deviceTime_us);
-      raw.hostTime_ms = s.hostTime_us / 1000;
-      for (int i = 0; i < device::kSensorCount; ++i)
-        raw.counts[std::size_t(i)] = s.rawCounts[std::size_t(i)];
-      raw.imu1Accel_mps2 = s.accel_g[0] * kStandardGravity;
-      raw.imu2Accel_mps2 = s.accel_g[1] * kStandardGravity;
-      raw.imu1Gyro_dps = s.gyro_dps[0];
-      raw.imu2Gyro_dps = s.gyro_dps[1];
-      m_writer->push(raw);
-      storage::PoseRecord pose;
-      pose.deviceSequence = raw.deviceSequence;
-      pose.hostTime_ms = raw.hostTime_ms;
-      pose.A_mm = s.vertices_base.A;
-      pose.B_mm = s.vertices_base.B;
-      pose.C_mm = s.vertices_base.C;
-      pose.status = s.poseOk ? storage::PoseStatus::Ok : storage::PoseStatus::NoSolution;
-      pose.rms_mm = s.poseOk ? std::optional<double>(m_residuals.back()) : std::nullopt;
-      m_writer->push(pose);
+      const session::SampleRecords r = session::toRecords(s);
+      m_writer->push(r.raw);
+      m_writer->push(r.pose);
     }
     if (*m_armed == ui::TrialKind::Neutral && t - m_collectStart_s >= kNeutralSeconds) {
       finishCollecting(std::nullopt);

@@ -1,6 +1,8 @@
 target_sources(turmell_core PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/session/SessionAnalysis.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/session/DemoSession.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/session/SampleRecords.h
   SessionLog.h
   SessionAnalysis.cpp
-  DemoSession.cpp)
+  DemoSession.cpp
+  SampleRecords.cpp)

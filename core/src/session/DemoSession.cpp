@@ -8,13 +8,13 @@
 #include "turmell/acquisition/Pipeline.h"
 #include "turmell/acquisition/SimulatedDevice.h"
 #include "turmell/device/DeviceProfile.h"
+#include "turmell/session/SampleRecords.h"
 #include "turmell/session/SessionAnalysis.h"
 #include "turmell/storage/CaptureWriter.h"
 
 namespace turmell::session {
 namespace {
 
-constexpr double kStandardGravity_mps2 = 9.80665;
 constexpr double kNeutralSeconds = 3.0;
 // One movement (0 → +peak → −peak → 0, 4 s) with the script's rests of 1.5 s either side.
 constexpr double kMovementTrialSeconds = 8.0;
@@ -26,40 +26,6 @@ std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t index) {
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
-}
-
-storage::RawSample toRecord(const acquisition::Sample& s) {
-  storage::RawSample r;
-  r.deviceSequence = static_cast<qint64>(s.frameNumber);
-  r.deviceTime_us = static_cast<qint64>(s.deviceTime_us);
-  r.hostTime_ms = s.hostTime_us / 1000;
-  for (std::size_t i = 0; i < r.counts.size() && i < s.rawCounts.size(); ++i)
-    r.counts[i] = s.rawCounts[i];
-  r.imu1Accel_mps2 = s.accel_g[0] * kStandardGravity_mps2;
-  r.imu2Accel_mps2 = s.accel_g[1] * kStandardGravity_mps2;
-  r.imu1Gyro_dps = s.gyro_dps[0];
-  r.imu2Gyro_dps = s.gyro_dps[1];
-  r.rawFrame = QByteArray(reinterpret_cast<const char*>(s.rawFrame.data()),
-                          static_cast<qsizetype>(s.rawFrame.size()));
-  return r;
-}
-
-storage::PoseRecord toPose(const acquisition::Sample& s) {
-  storage::PoseRecord p;
-  p.deviceSequence = static_cast<qint64>(s.frameNumber);
-  p.hostTime_ms = s.hostTime_us / 1000;
-  p.A_mm = s.vertices_base.A;
-  p.B_mm = s.vertices_base.B;
-  p.C_mm = s.vertices_base.C;
-  p.frame = QStringLiteral("base");
-  if (s.poseOk)
-    p.status = storage::PoseStatus::Ok;
-  else if (QLatin1String(s.poseStatus) == QLatin1String("out_of_range"))
-    p.status = storage::PoseStatus::OutOfRange;
-  else
-    p.status = storage::PoseStatus::NoSolution;
-  p.rms_mm = s.fit_mm;
-  return p;
 }
 
 acquisition::TrialKind scriptKind(storage::TrialKind kind) {
@@ -132,15 +98,17 @@ TrialRecording recordTrial(storage::ClinicalRecords& records, qint64 sessionId,
     output.clear();
     pipeline.feed(bytes, hostStart_us + static_cast<qint64>(now), output);
     for (const acquisition::Sample& s : output.samples) {
-      writer.push(toRecord(s));
-      writer.push(toPose(s));
+      const SampleRecords r = toRecords(s);
+      writer.push(r.raw);
+      writer.push(r.pose);
     }
   }
   output.clear();
   pipeline.finish(output);
   for (const acquisition::Sample& s : output.samples) {
-    writer.push(toRecord(s));
-    writer.push(toPose(s));
+    const SampleRecords r = toRecords(s);
+    writer.push(r.raw);
+    writer.push(r.pose);
   }
   out.summary = writer.finish(storage::TrialStatus::Complete);
   if (!out.summary.error.isEmpty())
