@@ -78,15 +78,8 @@ int runCalibrate(const QStringList& arguments) {
     *target = *v;
   }
 
-  device::DeviceProfile profile = device::defaultDeviceProfile();
-  if (parser.isSet(deviceOption)) {
-    auto loaded = device::loadDeviceProfile(parser.value(deviceOption));
-    if (auto* message = std::get_if<QString>(&loaded)) {
-      printError(command, *message);
-      return kExitDataError;
-    }
-    profile = std::get<device::DeviceProfile>(loaded);
-  }
+  device::DeviceProfile profile;
+  if (auto exit = deviceProfileOption(parser, deviceOption, command, &profile)) return *exit;
 
   QFile file;
   const QString path = parser.value(input);

@@ -76,19 +76,13 @@ int runCapture(const QStringList& arguments) {
                             .arg(parser.value(seconds)));
     return kExitUsage;
   }
-  QString error;
-  auto config = storage::DatabaseConfig::fromString(
-      parser.isSet(database) ? parser.value(database)
-                             : storage::DatabaseConfig::defaultSqlitePath(),
-      &error);
-  if (!config) {
-    printError(command, QStringLiteral("--database: %1").arg(error));
-    return kExitUsage;
-  }
-  config->actor =
+  storage::DatabaseConfig config;
+  if (auto exit = databaseOption(parser, database, command, DatabaseFile::MayBeCreated, &config))
+    return *exit;
+  config.actor =
       parser.isSet(examiner) ? parser.value(examiner) : QStringLiteral("turmell-cli capture");
   storage::OpenReport report;
-  auto db = storage::Database::open(*config, &report);
+  auto db = storage::Database::open(config, &report);
   if (!db) {
     printError(command, report.message);
     return kExitDataError;
@@ -165,7 +159,7 @@ int runCapture(const QStringList& arguments) {
     transport = std::make_unique<acquisition::SerialTransport>(o);
   }
 
-  storage::CaptureWriter writer(*config, t.id);
+  storage::CaptureWriter writer(config, t.id);
   QEventLoop loop;
   QString failure;
   QObject::connect(&writer, &storage::CaptureWriter::failed, &loop, [&](const QString& m) {

@@ -1,11 +1,36 @@
 #include "CliCommon.h"
 
 #include <QCoreApplication>
+#include <QFile>
 #include <QTextStream>
 #include <cmath>
 #include <cstdio>
+#include <utility>
+#include <variant>
 
 namespace turmell::cli {
+namespace {
+
+// The value of a "--option FILE" read by `load` (whose message names the file and what is wrong
+// with it), or `fallback` when the option is not set. On a bad file prints the message and
+// returns kExitDataError.
+template <class T>
+std::optional<int> fileOption(const QCommandLineParser& parser, const QCommandLineOption& option,
+                              const QString& command,
+                              std::variant<T, QString> (*load)(const QString&), const T& fallback,
+                              T* value) {
+  *value = fallback;
+  if (!parser.isSet(option)) return std::nullopt;
+  auto loaded = load(parser.value(option));
+  if (const auto* message = std::get_if<QString>(&loaded)) {
+    printError(command, *message);
+    return kExitDataError;
+  }
+  *value = std::get<T>(std::move(loaded));
+  return std::nullopt;
+}
+
+}  // namespace
 
 void printError(const QString& command, const QString& message) {
   QString line = QStringLiteral("turmell-cli");
@@ -91,14 +116,46 @@ std::optional<int> requireOptions(const QCommandLineParser& parser,
 std::optional<int> anthropometryOption(const QCommandLineParser& parser,
                                        const QCommandLineOption& option, const QString& command,
                                        kinematics::Anthropometry* anthropometry) {
-  *anthropometry = kinematics::Anthropometry{};
-  if (!parser.isSet(option)) return std::nullopt;
-  auto loaded = kinematics::loadAnthropometry(parser.value(option));
-  if (const auto* message = std::get_if<QString>(&loaded)) {
-    printError(command, *message);
+  return fileOption(parser, option, command, kinematics::loadAnthropometry,
+                    kinematics::Anthropometry{}, anthropometry);
+}
+
+std::optional<int> deviceProfileOption(const QCommandLineParser& parser,
+                                       const QCommandLineOption& option, const QString& command,
+                                       device::DeviceProfile* profile) {
+  return fileOption(parser, option, command, device::loadDeviceProfile,
+                    device::defaultDeviceProfile(), profile);
+}
+
+std::optional<int> databaseOption(const QCommandLineParser& parser,
+                                  const QCommandLineOption& option, const QString& command,
+                                  DatabaseFile file, storage::DatabaseConfig* config) {
+  const QString value =
+      parser.isSet(option) ? parser.value(option) : storage::DatabaseConfig::defaultSqlitePath();
+  QString error;
+  auto parsed = storage::DatabaseConfig::fromString(value, &error);
+  if (!parsed) {
+    printError(command, QStringLiteral("--%1: %2").arg(option.names().first(), error));
+    return kExitUsage;
+  }
+  if (file == DatabaseFile::MustExist && parsed->backend == storage::Backend::Sqlite &&
+      !QFile::exists(parsed->sqlitePath)) {
+    printError(command, QStringLiteral("%1 does not exist").arg(parsed->sqlitePath));
     return kExitDataError;
   }
-  *anthropometry = std::get<kinematics::Anthropometry>(loaded);
+  *config = *parsed;
+  return std::nullopt;
+}
+
+std::optional<int> sessionOption(const QCommandLineParser& parser, const QCommandLineOption& option,
+                                 const QString& command, qint64* sessionId) {
+  bool ok = false;
+  *sessionId = parser.value(option).toLongLong(&ok);
+  if (!ok || *sessionId <= 0) {
+    printError(command, QStringLiteral("--%1 \"%2\" is not a session id")
+                            .arg(option.names().first(), parser.value(option)));
+    return kExitUsage;
+  }
   return std::nullopt;
 }
 

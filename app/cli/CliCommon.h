@@ -8,7 +8,9 @@
 #include <initializer_list>
 #include <optional>
 
+#include "turmell/device/DeviceProfile.h"
 #include "turmell/kinematics/Anthropometry.h"
+#include "turmell/storage/DatabaseConfig.h"
 
 // Shared plumbing of the turmell-cli subcommands: strict parsing of numbers, one-line errors on
 // stderr, JSON helpers. Exit codes: 0 success, 1 the input data could not be used, 2 usage error.
@@ -54,6 +56,28 @@ std::optional<int> requireOptions(const QCommandLineParser& parser,
 std::optional<int> anthropometryOption(const QCommandLineParser& parser,
                                        const QCommandLineOption& option, const QString& command,
                                        kinematics::Anthropometry* anthropometry);
+
+// The device profile of a "--device FILE" option: the built-in prototype when the option is not
+// set, else the file's (device::loadDeviceProfile, whose message names the file and what is wrong
+// with it). On a bad file prints that message and returns kExitDataError.
+std::optional<int> deviceProfileOption(const QCommandLineParser& parser,
+                                       const QCommandLineOption& option, const QString& command,
+                                       device::DeviceProfile* profile);
+
+// Whether a command opens only a database that is already there, or may create it.
+enum class DatabaseFile { MustExist, MayBeCreated };
+
+// The settings of a "--database DB" option: DB, or the default SQLite file when the option is not
+// set. A value that is neither prints "--database: <why>" and returns kExitUsage; an SQLite file
+// that must exist and does not prints "<file> does not exist" and returns kExitDataError.
+std::optional<int> databaseOption(const QCommandLineParser& parser,
+                                  const QCommandLineOption& option, const QString& command,
+                                  DatabaseFile file, storage::DatabaseConfig* config);
+
+// The id of a "--session ID" option (set): a positive integer, else prints
+// "--session "X" is not a session id" and returns kExitUsage.
+std::optional<int> sessionOption(const QCommandLineParser& parser, const QCommandLineOption& option,
+                                 const QString& command, qint64* sessionId);
 
 QJsonArray toJson(const Eigen::Vector3d& v);
 QJsonArray toJson(const Eigen::Matrix<double, 6, 1>& v);

@@ -1,4 +1,3 @@
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -17,24 +16,13 @@
 namespace turmell::cli {
 namespace {
 
-QCommandLineOption databaseOption() {
+QCommandLineOption databaseOptionWithDefault() {
   return QCommandLineOption(
       QStringLiteral("database"),
       QStringLiteral("SQLite file, or \"postgresql:host=H port=P dbname=D user=U password=W\" "
                      "(default: %1).")
           .arg(storage::DatabaseConfig::defaultSqlitePath()),
       QStringLiteral("DB"));
-}
-
-std::optional<storage::DatabaseConfig> configFrom(const QCommandLineParser& parser,
-                                                  const QCommandLineOption& option,
-                                                  const QString& command) {
-  const QString value =
-      parser.isSet(option) ? parser.value(option) : storage::DatabaseConfig::defaultSqlitePath();
-  QString error;
-  auto config = storage::DatabaseConfig::fromString(value, &error);
-  if (!config) printError(command, QStringLiteral("--database: %1").arg(error));
-  return config;
 }
 
 int runCheck(const QStringList& arguments) {
@@ -44,7 +32,7 @@ int runCheck(const QStringList& arguments) {
       "Checks a Turmell database without changing it: SQLite integrity, schema version, the "
       "audit log's hash chain, and every trial with its stored samples. Exit 1 if the file is "
       "refused, damaged or its audit chain is broken."));
-  const QCommandLineOption database = databaseOption();
+  const QCommandLineOption database = databaseOptionWithDefault();
   const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
   parser.addOptions({database, json});
   if (auto exit = parseOrExit(parser, arguments, command)) return *exit;
@@ -54,12 +42,9 @@ int runCheck(const QStringList& arguments) {
         QStringLiteral("unexpected argument \"%1\"").arg(parser.positionalArguments().first()));
     return kExitUsage;
   }
-  auto config = configFrom(parser, database, command);
-  if (!config) return kExitUsage;
-  if (config->backend == storage::Backend::Sqlite && !QFile::exists(config->sqlitePath)) {
-    printError(command, QStringLiteral("%1 does not exist").arg(config->sqlitePath));
-    return kExitDataError;
-  }
+  storage::DatabaseConfig config;
+  if (auto exit = databaseOption(parser, database, command, DatabaseFile::MustExist, &config))
+    return *exit;
 
   storage::OpenOptions options;
   options.migrate = false;
@@ -67,7 +52,7 @@ int runCheck(const QStringList& arguments) {
   options.checkIntegrity = false;  // the full integrity check below reports instead
   options.backupBeforeMigration = false;
   storage::OpenReport report;
-  auto db = storage::Database::open(*config, options, &report);
+  auto db = storage::Database::open(config, options, &report);
   if (!db) {
     printError(command, report.message);
     return kExitDataError;
@@ -113,7 +98,7 @@ int runCheck(const QStringList& arguments) {
     QString text = QStringLiteral(
                        "database: %1\nschema version: %2\nintegrity: %3\naudit "
                        "chain: %4 (%5 entries, %6 not yet sealed, head %7)\n")
-                       .arg(config->describe())
+                       .arg(config.describe())
                        .arg(db->schemaVersion())
                        .arg(integrity, chain.ok ? QStringLiteral("ok") : chain.message)
                        .arg(chain.sealed)
@@ -130,7 +115,7 @@ int runCheck(const QStringList& arguments) {
   }
   if (!healthy) {
     printError(command, integrity != QLatin1String("ok")
-                            ? QStringLiteral("%1 is damaged: %2").arg(config->describe(), integrity)
+                            ? QStringLiteral("%1 is damaged: %2").arg(config.describe(), integrity)
                             : chain.message);
     return kExitDataError;
   }
@@ -145,7 +130,7 @@ int runBackupOrRestore(const QStringList& arguments, bool restore) {
                                "kept as <DB>.before-restore). Close Turmell first.")
               : QStringLiteral("Writes a consistent copy of the SQLite database through SQLite's "
                                "backup API, also while a capture is running."));
-  const QCommandLineOption database = databaseOption();
+  const QCommandLineOption database = databaseOptionWithDefault();
   const QCommandLineOption file(restore ? QStringLiteral("from") : QStringLiteral("to"),
                                 QStringLiteral("The backup file."), QStringLiteral("FILE"));
   parser.addOptions({database, file});
@@ -154,15 +139,16 @@ int runBackupOrRestore(const QStringList& arguments, bool restore) {
     printError(command, QStringLiteral("--%1 FILE is required").arg(file.names().first()));
     return kExitUsage;
   }
-  auto config = configFrom(parser, database, command);
-  if (!config) return kExitUsage;
-  if (config->backend != storage::Backend::Sqlite) {
+  storage::DatabaseConfig config;
+  if (auto exit = databaseOption(parser, database, command, DatabaseFile::MayBeCreated, &config))
+    return *exit;
+  if (config.backend != storage::Backend::Sqlite) {
     printError(command, QStringLiteral("PostgreSQL databases are backed up with pg_dump"));
     return kExitUsage;
   }
   const storage::BackupReport r =
-      restore ? storage::restoreDatabase(parser.value(file), config->sqlitePath)
-              : storage::backupFile(config->sqlitePath, parser.value(file));
+      restore ? storage::restoreDatabase(parser.value(file), config.sqlitePath)
+              : storage::backupFile(config.sqlitePath, parser.value(file));
   if (!r.ok) {
     printError(command, r.message);
     return kExitDataError;

@@ -83,20 +83,17 @@ int runDemo(const QStringList& arguments) {
     return kExitUsage;
   }
 
-  QString error;
-  auto config = storage::DatabaseConfig::fromString(parser.value(database), &error);
-  if (!config) {
-    printError(command, QStringLiteral("--database: %1").arg(error));
-    return kExitUsage;
-  }
-  if (config->backend == storage::Backend::Sqlite &&
-      config->sqlitePath == QLatin1String(":memory:")) {
+  storage::DatabaseConfig config;
+  if (auto exit = databaseOption(parser, database, command, DatabaseFile::MayBeCreated, &config))
+    return *exit;
+  if (config.backend == storage::Backend::Sqlite &&
+      config.sqlitePath == QLatin1String(":memory:")) {
     printError(command, QStringLiteral("--database: the demo needs a file, not :memory:"));
     return kExitUsage;
   }
-  config->actor = QStringLiteral("turmell-cli demo");
+  config.actor = QStringLiteral("turmell-cli demo");
   storage::OpenReport report;
-  auto db = storage::Database::open(*config, &report);
+  auto db = storage::Database::open(config, &report);
   if (!db) {
     printError(command, report.message);
     return kExitDataError;
@@ -109,7 +106,7 @@ int runDemo(const QStringList& arguments) {
   }
 
   const QString where =
-      config->backend == storage::Backend::Sqlite ? config->sqlitePath : parser.value(database);
+      config.backend == storage::Backend::Sqlite ? config.sqlitePath : parser.value(database);
   if (parser.isSet(json)) {
     QJsonArray trials;
     for (qint64 id : out.trialIds) trials.append(id);

@@ -18,19 +18,6 @@ QString vec(const Eigen::Vector3d& v) {
       .arg(v.z(), 0, 'f', 4);
 }
 
-// Loads --device FILE or the embedded prototype; prints the error and returns nothing on failure.
-std::optional<device::DeviceProfile> profileFrom(const QCommandLineParser& parser,
-                                                 const QCommandLineOption& option,
-                                                 const QString& command) {
-  if (!parser.isSet(option)) return device::defaultDeviceProfile();
-  auto loaded = device::loadDeviceProfile(parser.value(option));
-  if (auto* message = std::get_if<QString>(&loaded)) {
-    printError(command, *message);
-    return std::nullopt;
-  }
-  return std::get<device::DeviceProfile>(loaded);
-}
-
 int show(const QStringList& arguments) {
   const QString command = QStringLiteral("device show");
   QCommandLineParser parser;
@@ -51,13 +38,13 @@ int show(const QStringList& arguments) {
         QStringLiteral("unexpected argument \"%1\"").arg(parser.positionalArguments().first()));
     return kExitUsage;
   }
-  const auto profile = profileFrom(parser, deviceOption, command);
-  if (!profile) return kExitDataError;
-  const kinematics::PlatformPoints home = profile->homeVertices_base();
+  device::DeviceProfile profile;
+  if (auto exit = deviceProfileOption(parser, deviceOption, command, &profile)) return *exit;
+  const kinematics::PlatformPoints home = profile.homeVertices_base();
 
   if (parser.isSet(json)) {
     QJsonArray sensors;
-    for (const device::Sensor& s : profile->sensors) {
+    for (const device::Sensor& s : profile.sensors) {
       sensors.append(QJsonObject{
           {QStringLiteral("id"), s.id},
           {QStringLiteral("module"), QString(QLatin1Char(s.module))},
@@ -79,12 +66,12 @@ int show(const QStringList& arguments) {
 
   QString text =
       QStringLiteral("%1, serial %2, %3-bit ADC (base frame, mm)\n")
-          .arg(profile->name.isEmpty() ? QStringLiteral("device") : profile->name, profile->serial)
-          .arg(profile->adcBits);
+          .arg(profile.name.isEmpty() ? QStringLiteral("device") : profile.name, profile.serial)
+          .arg(profile.adcBits);
   text += QStringLiteral(
       "sensor  module  vertex  anchor                           range        "
       "offset_mm  counts_per_mm\n");
-  for (const device::Sensor& s : profile->sensors) {
+  for (const device::Sensor& s : profile.sensors) {
     text += QStringLiteral("%1  %2       %3       %4  %5–%6  %7  %8\n")
                 .arg(s.id, -6)
                 .arg(QLatin1Char(s.module))
@@ -164,10 +151,10 @@ int conditioning(const QStringList& arguments) {
   if (auto exit = parseOrExit(parser, arguments, command)) return *exit;
   const auto grid = gridOptions.read(parser, command);
   if (!grid) return kExitUsage;
-  const auto profile = profileFrom(parser, deviceOption, command);
-  if (!profile) return kExitDataError;
+  device::DeviceProfile profile;
+  if (auto exit = deviceProfileOption(parser, deviceOption, command, &profile)) return *exit;
 
-  const std::vector<device::ConditioningCell> cells = device::conditioningMap(*profile, *grid);
+  const std::vector<device::ConditioningCell> cells = device::conditioningMap(profile, *grid);
   if (parser.isSet(json)) {
     QJsonArray rows;
     for (const device::ConditioningCell& c : cells) {
@@ -254,10 +241,10 @@ int noise(const QStringList& arguments) {
     else
       options.seed = static_cast<std::uint32_t>(n);
   }
-  const auto profile = profileFrom(parser, deviceOption, command);
-  if (!profile) return kExitDataError;
+  device::DeviceProfile profile;
+  if (auto exit = deviceProfileOption(parser, deviceOption, command, &profile)) return *exit;
 
-  const device::NoiseStudy study = device::runNoiseStudy(*profile, options);
+  const device::NoiseStudy study = device::runNoiseStudy(profile, options);
   auto arr = [](const std::array<double, 3>& a) { return QJsonArray{a[0], a[1], a[2]}; };
   if (parser.isSet(json)) {
     QJsonArray rows;

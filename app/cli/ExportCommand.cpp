@@ -1,5 +1,4 @@
 #include <QDateTime>
-#include <QFile>
 #include <QSaveFile>
 #include <QTextStream>
 
@@ -62,36 +61,19 @@ int runExport(const QStringList& arguments) {
                                   QStringLiteral("FILE"));
   parser.addOptions({database, session, poses, frames});
   if (auto exit = parseOrExit(parser, arguments, command)) return *exit;
-  if (!parser.isSet(session)) {
-    printError(command, QStringLiteral("--session ID is required"));
-    return kExitUsage;
-  }
-  bool ok = false;
-  const qint64 sessionId = parser.value(session).toLongLong(&ok);
-  if (!ok || sessionId <= 0) {
-    printError(command,
-               QStringLiteral("--session \"%1\" is not a session id").arg(parser.value(session)));
-    return kExitUsage;
-  }
+  if (auto exit = requireOptions(parser, {&session}, command)) return *exit;
+  qint64 sessionId = 0;
+  if (auto exit = sessionOption(parser, session, command, &sessionId)) return *exit;
   if (!parser.isSet(poses) && !parser.isSet(frames)) {
     printError(command,
                QStringLiteral("nothing to export: give --poses FILE and/or --frames FILE"));
     return kExitUsage;
   }
-  QString error;
-  const QString where = parser.isSet(database) ? parser.value(database)
-                                               : storage::DatabaseConfig::defaultSqlitePath();
-  auto config = storage::DatabaseConfig::fromString(where, &error);
-  if (!config) {
-    printError(command, QStringLiteral("--database: %1").arg(error));
-    return kExitUsage;
-  }
-  if (config->backend == storage::Backend::Sqlite && !QFile::exists(config->sqlitePath)) {
-    printError(command, QStringLiteral("%1 does not exist").arg(config->sqlitePath));
-    return kExitDataError;
-  }
+  storage::DatabaseConfig config;
+  if (auto exit = databaseOption(parser, database, command, DatabaseFile::MustExist, &config))
+    return *exit;
   storage::OpenReport report;
-  auto db = storage::Database::open(*config, &report);
+  auto db = storage::Database::open(config, &report);
   if (!db) {
     printError(command, report.message);
     return kExitDataError;

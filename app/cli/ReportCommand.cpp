@@ -1,4 +1,3 @@
-#include <QFile>
 #include <QFileInfo>
 #include <QImage>
 #include <QLoggingCategory>
@@ -64,13 +63,8 @@ int runReport(const QStringList& arguments) {
   if (auto exit = parseOptionsOrExit(parser, arguments, command)) return *exit;
   if (auto exit = requireOptions(parser, {&database, &session, &out}, command)) return *exit;
 
-  bool ok = false;
-  const qint64 sessionId = parser.value(session).toLongLong(&ok);
-  if (!ok || sessionId <= 0) {
-    printError(command,
-               QStringLiteral("--session \"%1\" is not a session id").arg(parser.value(session)));
-    return kExitUsage;
-  }
+  qint64 sessionId = 0;
+  if (auto exit = sessionOption(parser, session, command, &sessionId)) return *exit;
   const QString formatText = parser.value(format);
   if (formatText != QLatin1String("pdf") && formatText != QLatin1String("csv")) {
     printError(command, QStringLiteral("--format \"%1\" is not pdf or csv").arg(formatText));
@@ -114,24 +108,18 @@ int runReport(const QStringList& arguments) {
     }
   }
 
-  QString error;
-  auto config = storage::DatabaseConfig::fromString(parser.value(database), &error);
-  if (!config) {
-    printError(command, QStringLiteral("--database: %1").arg(error));
-    return kExitUsage;
-  }
-  if (config->backend == storage::Backend::Sqlite && !QFile::exists(config->sqlitePath)) {
-    printError(command, QStringLiteral("%1 does not exist").arg(config->sqlitePath));
-    return kExitDataError;
-  }
-  config->actor = QStringLiteral("turmell-cli report");
+  storage::DatabaseConfig config;
+  if (auto exit = databaseOption(parser, database, command, DatabaseFile::MustExist, &config))
+    return *exit;
+  config.actor = QStringLiteral("turmell-cli report");
   storage::OpenReport openReport;
-  auto db = storage::Database::open(*config, &openReport);
+  auto db = storage::Database::open(config, &openReport);
   if (!db) {
     printError(command, openReport.message);
     return kExitDataError;
   }
   storage::ClinicalRecords records(*db);
+  QString error;
   const auto data = report::loadReportData(records, sessionId, &error);
   if (!data) {
     printError(command, error);
