@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <QSqlError>
 #include <QSqlQuery>
 #include <cmath>
 
@@ -63,6 +64,29 @@ TEST_P(CalibrationRecords, ACalibrationRoundTripsWithItsReadingsAndImuChecks) {
   ASSERT_EQ(devices.size(), 1u);
   EXPECT_EQ(devices[0].id, back->deviceId);
   EXPECT_EQ(devices[0].serial, "TM-0042");
+}
+
+TEST_P(CalibrationRecords, APartThatCannotBeReadFailsTheWholeCalibration) {
+  auto db = openOrFail();
+  ASSERT_TRUE(db);
+  ClinicalRecords records(*db);
+  const qint64 device = records.ensureDevice("TM-0042").id;
+  const qint64 examiner = records.ensureExaminer("Dr. Puig").id;
+  const WriteResult added = records.addCalibration(
+      sampleCalibration(device, examiner, QDateTime(QDate(2026, 11, 2), QTime(8, 15), Qt::UTC)));
+  ASSERT_TRUE(added) << added.error.toStdString();
+  QSqlQuery q(db->connection());
+  for (const char* table : {"calibration_sensors", "calibration_points", "calibration_imus"}) {
+    ASSERT_TRUE(q.exec(QStringLiteral("ALTER TABLE %1 RENAME TO away").arg(table)))
+        << q.lastError().text().toStdString();
+    // Never a calibration with its sensors, readings or IMU checks silently missing.
+    EXPECT_FALSE(records.calibration(added.id)) << table;
+    EXPECT_FALSE(records.calibrationInUse(device)) << table;
+    EXPECT_FALSE(records.lastReadError().isEmpty()) << table;
+    ASSERT_TRUE(q.exec(QStringLiteral("ALTER TABLE away RENAME TO %1").arg(table)))
+        << q.lastError().text().toStdString();
+    EXPECT_TRUE(records.calibration(added.id)) << table;
+  }
 }
 
 TEST_P(CalibrationRecords, TheNewestCalibrationOfADeviceIsTheOneInUse) {

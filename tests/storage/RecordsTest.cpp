@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <QSet>
+#include <QSqlError>
 #include <QSqlQuery>
 
 #include "StorageTestSupport.h"
@@ -189,6 +190,37 @@ TEST_P(Records, ForeignKeysAreEnforced) {
   const WriteResult w = records.addSession(s);
   EXPECT_FALSE(w);
   EXPECT_TRUE(w.error.contains("does not exist")) << w.error.toStdString();
+}
+
+TEST_P(Records, ReadErrorIsReportedAndClearedByTheNextRead) {
+  auto db = openOrFail();
+  ASSERT_TRUE(db);
+  ClinicalRecords records(*db);
+  Patient p;
+  p.name = QStringLiteral("Read Error");
+  p.identifier = QStringLiteral("RE-1");
+  const WriteResult pw = records.addPatient(p);
+  ASSERT_TRUE(pw) << pw.error.toStdString();
+  Session s;
+  s.patientId = pw.id;
+  s.startedAt = QDateTime::currentDateTimeUtc();
+  const WriteResult sw = records.addSession(s);
+  ASSERT_TRUE(sw) << sw.error.toStdString();
+
+  // The table out of the way: the read fails and says why.
+  QSqlQuery q(db->connection());
+  ASSERT_TRUE(q.exec("ALTER TABLE sessions RENAME TO sessions_away"))
+      << q.lastError().text().toStdString();
+  EXPECT_FALSE(records.session(sw.id));
+  EXPECT_FALSE(records.lastReadError().isEmpty());
+  ASSERT_TRUE(q.exec("ALTER TABLE sessions_away RENAME TO sessions"))
+      << q.lastError().text().toStdString();
+
+  // A record that does not exist is not an error, and the old message is gone.
+  EXPECT_FALSE(records.session(sw.id + 1000));
+  EXPECT_TRUE(records.lastReadError().isEmpty()) << records.lastReadError().toStdString();
+  EXPECT_TRUE(records.session(sw.id));
+  EXPECT_TRUE(records.lastReadError().isEmpty());
 }
 
 TEST_P(Records, EveryQuantityColumnHasItsUnitStored) {

@@ -132,6 +132,18 @@ qint64 processId() {
 
 // ---- patients -----------------------------------------------------------------------------
 
+bool ClinicalRecords::readQuery(QSqlQuery& q) {
+  if (q.exec()) return true;
+  m_lastReadError = sql::errorText(q);
+  return false;
+}
+
+bool ClinicalRecords::readQuery(QSqlQuery& q, const QString& statement) {
+  if (q.exec(statement)) return true;
+  m_lastReadError = sql::errorText(q);
+  return false;
+}
+
 WriteResult ClinicalRecords::addPatient(const Patient& p) {
   WriteResult r;
   r.error = validate(p);
@@ -197,12 +209,12 @@ WriteResult ClinicalRecords::removePatient(qint64 id) {
 }
 
 std::optional<Patient> ClinicalRecords::patient(qint64 id) {
+  m_lastReadError.clear();
   QSqlQuery q(m_db.connection());
   q.prepare(
       QStringLiteral("SELECT %1 FROM patients WHERE id = ?").arg(QLatin1String(kPatientColumns)));
   q.addBindValue(id);
-  if (!q.exec()) {
-    m_lastReadError = sql::errorText(q);
+  if (!readQuery(q)) {
     return std::nullopt;
   }
   if (!q.next()) return std::nullopt;
@@ -210,12 +222,12 @@ std::optional<Patient> ClinicalRecords::patient(qint64 id) {
 }
 
 std::optional<Patient> ClinicalRecords::patientByIdentifier(const QString& identifier) {
+  m_lastReadError.clear();
   QSqlQuery q(m_db.connection());
   q.prepare(QStringLiteral("SELECT %1 FROM patients WHERE identifier = ?")
                 .arg(QLatin1String(kPatientColumns)));
   q.addBindValue(identifier);
-  if (!q.exec()) {
-    m_lastReadError = sql::errorText(q);
+  if (!readQuery(q)) {
     return std::nullopt;
   }
   if (!q.next()) return std::nullopt;
@@ -223,6 +235,7 @@ std::optional<Patient> ClinicalRecords::patientByIdentifier(const QString& ident
 }
 
 std::vector<Patient> ClinicalRecords::patients(const QString& search) {
+  m_lastReadError.clear();
   std::vector<Patient> out;
   QSqlQuery q(m_db.connection());
   q.setForwardOnly(true);
@@ -240,8 +253,7 @@ std::vector<Patient> ClinicalRecords::patients(const QString& search) {
     q.addBindValue(pattern);
     q.addBindValue(pattern);
   }
-  if (!q.exec()) {
-    m_lastReadError = sql::errorText(q);
+  if (!readQuery(q)) {
     qCWarning(lcStorage) << "patients:" << m_lastReadError;
     return out;
   }
@@ -275,10 +287,10 @@ WriteResult ClinicalRecords::ensureExaminer(const QString& name) {
 }
 
 std::vector<Examiner> ClinicalRecords::examiners() {
+  m_lastReadError.clear();
   std::vector<Examiner> out;
   QSqlQuery q(m_db.connection());
-  if (!q.exec(QStringLiteral("SELECT id, name FROM examiners ORDER BY name"))) {
-    m_lastReadError = sql::errorText(q);
+  if (!readQuery(q, QStringLiteral("SELECT id, name FROM examiners ORDER BY name"))) {
     return out;
   }
   while (q.next()) out.push_back({q.value(0).toLongLong(), q.value(1).toString()});
@@ -311,10 +323,10 @@ WriteResult ClinicalRecords::ensureDevice(const QString& serial, const QString& 
 }
 
 std::vector<Device> ClinicalRecords::devices() {
+  m_lastReadError.clear();
   std::vector<Device> out;
   QSqlQuery q(m_db.connection());
-  if (!q.exec(QStringLiteral("SELECT id, serial, profile FROM devices ORDER BY serial"))) {
-    m_lastReadError = sql::errorText(q);
+  if (!readQuery(q, QStringLiteral("SELECT id, serial, profile FROM devices ORDER BY serial"))) {
     return out;
   }
   while (q.next())
@@ -391,12 +403,13 @@ WriteResult ClinicalRecords::addCalibration(const Calibration& c) {
 }
 
 std::optional<Calibration> ClinicalRecords::calibration(qint64 id) {
+  m_lastReadError.clear();
   QSqlQuery q(m_db.connection());
   q.prepare(QStringLiteral(
       "SELECT id, device_id, examiner_id, calibrated_at, rms_residual_mm FROM calibrations WHERE "
       "id = ?"));
   q.addBindValue(id);
-  if (!q.exec() || !q.next()) return std::nullopt;
+  if (!readQuery(q) || !q.next()) return std::nullopt;
   Calibration c;
   c.id = q.value(0).toLongLong();
   c.deviceId = q.value(1).toLongLong();
@@ -408,59 +421,68 @@ std::optional<Calibration> ClinicalRecords::calibration(qint64 id) {
       "SELECT sensor, offset_mm, scale_mm_per_count, residual_mm FROM calibration_sensors WHERE "
       "calibration_id = ? ORDER BY sensor"));
   s.addBindValue(id);
-  if (s.exec()) {
-    while (s.next()) {
-      const int sensor = s.value(0).toInt();
-      if (sensor < 0 || sensor > 6) continue;
-      c.sensors[static_cast<std::size_t>(sensor)] = SensorCalibration{
-          sensor, s.value(1).toDouble(), s.value(2).toDouble(), sql::optDouble(s.value(3))};
-    }
+  // A failed part fails the whole read: never a calibration with sensors or points missing.
+  if (!readQuery(s)) return std::nullopt;
+  while (s.next()) {
+    const int sensor = s.value(0).toInt();
+    if (sensor < 0 || sensor > 6) continue;
+    c.sensors[static_cast<std::size_t>(sensor)] = SensorCalibration{
+        sensor, s.value(1).toDouble(), s.value(2).toDouble(), sql::optDouble(s.value(3))};
   }
   QSqlQuery p(m_db.connection());
   p.prepare(
       QStringLiteral("SELECT sensor, counts, length_mm, residual_mm FROM calibration_points WHERE "
                      "calibration_id = ? ORDER BY id"));
   p.addBindValue(id);
-  if (p.exec())
-    while (p.next())
-      c.points.push_back({p.value(0).toInt(), p.value(1).toDouble(), p.value(2).toDouble(),
-                          sql::optDouble(p.value(3))});
+  if (!readQuery(p)) return std::nullopt;
+  while (p.next())
+    c.points.push_back({p.value(0).toInt(), p.value(1).toDouble(), p.value(2).toDouble(),
+                        sql::optDouble(p.value(3))});
   QSqlQuery m(m_db.connection());
   m.prepare(
       QStringLiteral("SELECT imu, gyro_bias_x_dps, gyro_bias_y_dps, gyro_bias_z_dps, gravity_g, "
                      "tilt_deg FROM calibration_imus WHERE calibration_id = ?"));
   m.addBindValue(id);
-  if (m.exec())
-    while (m.next()) {
-      const int imu = m.value(0).toInt();
-      if (imu < 0 || imu > 1) continue;
-      c.imus[static_cast<std::size_t>(imu)] =
-          ImuCalibration{vectorAt(m, 1), m.value(4).toDouble(), m.value(5).toDouble()};
-    }
+  if (!readQuery(m)) return std::nullopt;
+  while (m.next()) {
+    const int imu = m.value(0).toInt();
+    if (imu < 0 || imu > 1) continue;
+    c.imus[static_cast<std::size_t>(imu)] =
+        ImuCalibration{vectorAt(m, 1), m.value(4).toDouble(), m.value(5).toDouble()};
+  }
   return c;
 }
 
 std::vector<Calibration> ClinicalRecords::calibrationsOfDevice(qint64 deviceId) {
+  m_lastReadError.clear();
   std::vector<qint64> ids;
   QSqlQuery q(m_db.connection());
   q.prepare(QStringLiteral(
       "SELECT id FROM calibrations WHERE device_id = ? ORDER BY calibrated_at DESC, id DESC"));
   q.addBindValue(deviceId);
-  if (q.exec())
+  if (readQuery(q))
     while (q.next()) ids.push_back(q.value(0).toLongLong());
   std::vector<Calibration> out;
-  for (qint64 id : ids)
-    if (auto c = calibration(id)) out.push_back(*c);
+  QString error = m_lastReadError;
+  for (qint64 id : ids) {
+    if (auto c = calibration(id)) {
+      out.push_back(*c);
+    } else if (error.isEmpty()) {
+      error = m_lastReadError;
+    }
+  }
+  m_lastReadError = error;  // one unreadable calibration is not hidden by the next one
   return out;
 }
 
 std::optional<Calibration> ClinicalRecords::calibrationInUse(qint64 deviceId) {
+  m_lastReadError.clear();
   QSqlQuery q(m_db.connection());
   q.prepare(
       QStringLiteral("SELECT id FROM calibrations WHERE device_id = ? ORDER BY calibrated_at "
                      "DESC, id DESC LIMIT 1"));
   q.addBindValue(deviceId);
-  if (!q.exec() || !q.next()) return std::nullopt;
+  if (!readQuery(q) || !q.next()) return std::nullopt;
   return calibration(q.value(0).toLongLong());
 }
 
@@ -538,15 +560,17 @@ WriteResult ClinicalRecords::removeSession(qint64 id) {
 }
 
 std::optional<Session> ClinicalRecords::session(qint64 id) {
+  m_lastReadError.clear();
   QSqlQuery q(m_db.connection());
   q.prepare(
       QStringLiteral("SELECT %1 FROM sessions WHERE id = ?").arg(QLatin1String(kSessionColumns)));
   q.addBindValue(id);
-  if (!q.exec() || !q.next()) return std::nullopt;
+  if (!readQuery(q) || !q.next()) return std::nullopt;
   return sessionFrom(q);
 }
 
 std::vector<Session> ClinicalRecords::sessionsOfPatient(qint64 patientId) {
+  m_lastReadError.clear();
   std::vector<Session> out;
   QSqlQuery q(m_db.connection());
   q.setForwardOnly(true);
@@ -554,8 +578,7 @@ std::vector<Session> ClinicalRecords::sessionsOfPatient(qint64 patientId) {
                            "DESC, id DESC")
                 .arg(QLatin1String(kSessionColumns)));
   q.addBindValue(patientId);
-  if (!q.exec()) {
-    m_lastReadError = sql::errorText(q);
+  if (!readQuery(q)) {
     return out;
   }
   while (q.next()) out.push_back(sessionFrom(q));
@@ -591,13 +614,14 @@ WriteResult ClinicalRecords::addRegistration(const Registration& reg) {
 }
 
 std::vector<Registration> ClinicalRecords::registrationsOfSession(qint64 sessionId) {
+  m_lastReadError.clear();
   std::vector<Registration> out;
   QSqlQuery q(m_db.connection());
   q.prepare(QStringLiteral(
       "SELECT id, session_id, frame, mmp_x_mm, mmp_y_mm, mmp_z_mm, mlp_x_mm, mlp_y_mm, mlp_z_mm, "
       "registered_at FROM registrations WHERE session_id = ? ORDER BY id"));
   q.addBindValue(sessionId);
-  if (!q.exec()) return out;
+  if (!readQuery(q)) return out;
   while (q.next()) {
     Registration r;
     r.id = q.value(0).toLongLong();
@@ -663,21 +687,22 @@ WriteResult ClinicalRecords::updateTrial(const Trial& t) {
 }
 
 std::optional<Trial> ClinicalRecords::trial(qint64 id) {
+  m_lastReadError.clear();
   QSqlQuery q(m_db.connection());
   q.prepare(QStringLiteral("SELECT %1 FROM trials WHERE id = ?").arg(QLatin1String(kTrialColumns)));
   q.addBindValue(id);
-  if (!q.exec() || !q.next()) return std::nullopt;
+  if (!readQuery(q) || !q.next()) return std::nullopt;
   return trialFrom(q);
 }
 
 std::vector<Trial> ClinicalRecords::trialsOfSession(qint64 sessionId) {
+  m_lastReadError.clear();
   std::vector<Trial> out;
   QSqlQuery q(m_db.connection());
   q.prepare(QStringLiteral("SELECT %1 FROM trials WHERE session_id = ? ORDER BY started_at_ms, id")
                 .arg(QLatin1String(kTrialColumns)));
   q.addBindValue(sessionId);
-  if (!q.exec()) {
-    m_lastReadError = sql::errorText(q);
+  if (!readQuery(q)) {
     return out;
   }
   while (q.next()) out.push_back(trialFrom(q));
@@ -685,15 +710,17 @@ std::vector<Trial> ClinicalRecords::trialsOfSession(qint64 sessionId) {
 }
 
 std::vector<TrialSummary> ClinicalRecords::trialSummaries() {
+  m_lastReadError.clear();
   std::vector<TrialSummary> out;
   QSqlQuery q(m_db.connection());
   q.setForwardOnly(true);
-  if (!q.exec(QStringLiteral(
-          "SELECT t.id, t.session_id, t.kind, t.started_at_ms, t.ended_at_ms, t.status, "
-          "t.sample_count, t.notes, (SELECT COUNT(*) FROM samples s WHERE s.trial_id = t.id), "
-          "(SELECT MAX(s.host_time_ms) FROM samples s WHERE s.trial_id = t.id) FROM trials t "
-          "ORDER BY t.id"))) {
-    m_lastReadError = sql::errorText(q);
+  if (!readQuery(
+          q,
+          QStringLiteral(
+              "SELECT t.id, t.session_id, t.kind, t.started_at_ms, t.ended_at_ms, t.status, "
+              "t.sample_count, t.notes, (SELECT COUNT(*) FROM samples s WHERE s.trial_id = t.id), "
+              "(SELECT MAX(s.host_time_ms) FROM samples s WHERE s.trial_id = t.id) FROM trials t "
+              "ORDER BY t.id"))) {
     return out;
   }
   while (q.next()) {
@@ -707,6 +734,7 @@ std::vector<TrialSummary> ClinicalRecords::trialSummaries() {
 }
 
 std::vector<RawSample> ClinicalRecords::samples(qint64 trialId) {
+  m_lastReadError.clear();
   std::vector<RawSample> out;
   QSqlQuery q(m_db.connection());
   q.setForwardOnly(true);
@@ -717,8 +745,7 @@ std::vector<RawSample> ClinicalRecords::samples(qint64 trialId) {
       "imu2_gy_dps, imu2_gz_dps, raw_frame FROM samples WHERE trial_id = ? ORDER BY device_seq, "
       "id"));
   q.addBindValue(trialId);
-  if (!q.exec()) {
-    m_lastReadError = sql::errorText(q);
+  if (!readQuery(q)) {
     return out;
   }
   while (q.next()) {
@@ -738,6 +765,7 @@ std::vector<RawSample> ClinicalRecords::samples(qint64 trialId) {
 }
 
 std::vector<PoseRecord> ClinicalRecords::poses(qint64 trialId) {
+  m_lastReadError.clear();
   std::vector<PoseRecord> out;
   QSqlQuery q(m_db.connection());
   q.setForwardOnly(true);
@@ -745,8 +773,7 @@ std::vector<PoseRecord> ClinicalRecords::poses(qint64 trialId) {
       "SELECT device_seq, host_time_ms, a_x_mm, a_y_mm, a_z_mm, b_x_mm, b_y_mm, b_z_mm, c_x_mm, "
       "c_y_mm, c_z_mm, frame, status, rms_mm FROM poses WHERE trial_id = ? ORDER BY id"));
   q.addBindValue(trialId);
-  if (!q.exec()) {
-    m_lastReadError = sql::errorText(q);
+  if (!readQuery(q)) {
     return out;
   }
   while (q.next()) {
@@ -941,12 +968,12 @@ Result resultFrom(const QSqlQuery& q) {
 }  // namespace
 
 std::optional<Result> ClinicalRecords::result(qint64 id) {
+  m_lastReadError.clear();
   QSqlQuery q(m_db.connection());
   q.prepare(QStringLiteral("SELECT %1%2 FROM results WHERE id = ?")
                 .arg(QLatin1String(kResultColumns), QLatin1String(kResultColumnsV5)));
   q.addBindValue(id);
-  if (!q.exec()) {
-    m_lastReadError = sql::errorText(q);
+  if (!readQuery(q)) {
     return std::nullopt;
   }
   if (!q.next()) return std::nullopt;
@@ -954,13 +981,13 @@ std::optional<Result> ClinicalRecords::result(qint64 id) {
 }
 
 std::vector<Result> ClinicalRecords::resultsOfSession(qint64 sessionId) {
+  m_lastReadError.clear();
   std::vector<Result> out;
   QSqlQuery q(m_db.connection());
   q.prepare(QStringLiteral("SELECT %1%2 FROM results WHERE session_id = ? ORDER BY computed_at, id")
                 .arg(QLatin1String(kResultColumns), QLatin1String(kResultColumnsV5)));
   q.addBindValue(sessionId);
-  if (!q.exec()) {
-    m_lastReadError = sql::errorText(q);
+  if (!readQuery(q)) {
     return out;
   }
   while (q.next()) out.push_back(resultFrom(q));

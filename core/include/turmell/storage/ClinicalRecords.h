@@ -10,6 +10,8 @@
 // The repository of the clinical records over one Database connection. Every write runs in its
 // own audited transaction (see Database::write). Reads return empty results on a database error
 // and log it (category turmell.storage); writes return the error message.
+class QSqlQuery;
+
 namespace turmell::storage {
 
 // The outcome of a write: the new or changed row's id, or a one-line message.
@@ -79,9 +81,16 @@ class ClinicalRecords {
   std::optional<Result> result(qint64 id);
   std::vector<Result> resultsOfSession(qint64 sessionId);  // oldest first
 
+  // Why the last read (any function above that returns std::optional or std::vector) failed;
+  // empty when it succeeded, so "no such record" (nullopt, empty error) and "could not read"
+  // (nullopt, the database's message) are told apart.
   QString lastReadError() const { return m_lastReadError; }
 
  private:
+  // Executes a read query, recording its error in m_lastReadError when it fails.
+  bool readQuery(QSqlQuery& q);
+  bool readQuery(QSqlQuery& q, const QString& statement);
+
   Database& m_db;
   QString m_lastReadError;
 };
