@@ -1688,10 +1688,6 @@
         <translation>Identificable</translation>
     </message>
     <message>
-        <source>Plücker (ω : m)</source>
-        <translation>Plücker (ω : m)</translation>
-    </message>
-    <message>
         <source>&lt;b&gt;Range of motion&lt;/b&gt;</source>
         <translation>&lt;b&gt;Rango de movimiento&lt;/b&gt;</translation>
     </message>
@@ -1814,6 +1810,10 @@
     <message>
         <source>&lt;b&gt;PM surface (3D)&lt;/b&gt; with the trials on it</source>
         <translation>&lt;b&gt;Superficie PM (3D)&lt;/b&gt; con los ensayos sobre ella</translation>
+    </message>
+    <message>
+        <source>Plücker moment m = p × ω (mm)</source>
+        <translation>Momento de Plücker m = p × ω (mm)</translation>
     </message>
 </context>
 <context>

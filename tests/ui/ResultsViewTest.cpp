@@ -29,9 +29,13 @@ AnalysisResult result(double dorsiflexion, bool stIdentifiable) {
 TEST(ResultsView, ShowsBothAxesAndTheRom) {
   ResultsView view;
   EXPECT_FALSE(view.hasResult());
-  view.setResult(result(20.0, true));
+  AnalysisResult r = result(20.0, true);
+  r.tc.plucker << r.tc.direction, Eigen::Vector3d(12.34, -4.5, 0.06);
+  view.setResult(r);
   ASSERT_EQ(view.axesTable()->columnCount(), 2);  // TC, ST
   EXPECT_TRUE(view.axesTable()->item(1, 0)->text().contains(QStringLiteral("-50.2")));
+  // The Plücker moment, mm to 0.1 (ω is the direction row).
+  EXPECT_EQ(view.axesTable()->item(5, 0)->text(), QStringLiteral("(12.3, -4.5, 0.1)"));
   ASSERT_EQ(view.romTable()->rowCount(), 4);
   EXPECT_EQ(view.romTable()->item(0, 1)->text(), QStringLiteral("20.0"));
 }

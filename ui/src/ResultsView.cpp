@@ -26,14 +26,6 @@ QString vec(const Eigen::Vector3d& v, int decimals) {
            l.toString(v.z(), 'f', decimals));
 }
 
-QString plucker(const Eigen::Matrix<double, 6, 1>& p) {
-  const QLocale l;
-  QStringList parts;
-  for (int i = 0; i < 6; ++i) parts << l.toString(p[i], 'f', i < 3 ? 3 : 1);
-  return QStringLiteral("[%1 : %2]")
-      .arg(parts.mid(0, 3).join(QStringLiteral(", ")), parts.mid(3, 3).join(QStringLiteral(", ")));
-}
-
 QTableWidget* makeTable(QWidget* parent, const QStringList& headers) {
   auto* t = new QTableWidget(parent);
   t->setColumnCount(static_cast<int>(headers.size()));
@@ -196,7 +188,7 @@ void ResultsView::fillAxes() {
   }
   const QStringList rows = {tr("Direction"),          tr("Sagittal point (mm)"),
                             tr("± direction (95 %)"), tr("± point (95 %)"),
-                            tr("Identifiable"),       tr("Plücker (ω : m)")};
+                            tr("Identifiable"),       tr("Plücker moment m = p × ω (mm)")};
   m_axes->setRowCount(static_cast<int>(rows.size()));
   m_axes->setColumnCount(static_cast<int>(columns.size()));
   m_axes->setVerticalHeaderLabels(rows);
@@ -215,7 +207,9 @@ void ResultsView::fillAxes() {
       ident->setFont(f);
     }
     m_axes->setItem(4, c, ident);
-    m_axes->setItem(5, c, item(plucker(a.plucker)));
+    // The Plücker coordinates are (ω : m) with ω the direction above; the moment alone keeps
+    // the column as narrow as the others (the report prints them the same way).
+    m_axes->setItem(5, c, item(vec(a.plucker.tail<3>(), 1)));
   }
   m_axes->resizeColumnsToContents();
 }
