@@ -23,6 +23,21 @@ TEST(StatusBanner, NamesThePatientWithIdentifierAndSide) {
   EXPECT_EQ(banner.sideText(), QStringLiteral("RIGHT ankle"));
 }
 
+TEST(StatusBanner, ALongPatientNameEndsInAnEllipsisWhenNarrow) {
+  StatusBanner banner;
+  SessionContext c = calibratedOn(QDateTime::currentDateTime());
+  c.patientName = QStringLiteral("María de los Ángeles Fernández-Villaverde y Sotomayor");
+  banner.setContext(c);
+  banner.resize(2400, 40);
+  banner.show();
+  EXPECT_EQ(banner.patientDisplayedText(), banner.patientText());  // room for all of it
+  banner.resize(620, 40);
+  const QString shown = banner.patientDisplayedText();
+  EXPECT_TRUE(shown.endsWith(QChar(0x2026))) << shown.toStdString();
+  EXPECT_TRUE(banner.patientText().startsWith(shown.chopped(1)));
+  EXPECT_TRUE(banner.patientText().contains(QStringLiteral("H-0042")));  // nothing is lost
+}
+
 TEST(StatusBanner, FlagsACalibrationOlderThanTheLimit) {
   StatusBanner banner;
   const QDateTime now(QDate(2026, 6, 30), QTime(12, 0));

@@ -3,6 +3,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLocale>
+#include <QPainter>
 
 namespace turmell::ui {
 
@@ -22,6 +23,24 @@ const QString kWarn = QStringLiteral("#e6a100");
 const QString kDanger = QStringLiteral("#c62828");
 const QString kNeutral = QStringLiteral("#546e7a");
 
+// A label that ends its text with "…" when it is narrower than the text, instead of cutting it
+// off mid-character; the whole text stays in text() and the tooltip.
+class ElidingLabel : public QLabel {
+ public:
+  using QLabel::QLabel;
+  QString displayedText() const {
+    return fontMetrics().elidedText(text(), Qt::ElideRight, contentsRect().width());
+  }
+
+ protected:
+  void paintEvent(QPaintEvent*) override {
+    QPainter p(this);
+    p.setPen(palette().color(foregroundRole()));
+    p.setFont(font());
+    p.drawText(contentsRect(), Qt::AlignLeft | Qt::AlignVCenter, displayedText());
+  }
+};
+
 }  // namespace
 
 StatusBanner::StatusBanner(QWidget* parent) : QWidget(parent) {
@@ -29,7 +48,7 @@ StatusBanner::StatusBanner(QWidget* parent) : QWidget(parent) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(6, 4, 6, 4);
   layout->setSpacing(8);
-  m_patient = new QLabel(this);
+  m_patient = new ElidingLabel(this);
   m_patient->setObjectName(QStringLiteral("bannerPatient"));
   m_side = new QLabel(this);
   m_side->setObjectName(QStringLiteral("bannerSide"));
@@ -161,6 +180,10 @@ void StatusBanner::updateCalibration() {
 }
 
 QString StatusBanner::patientText() const { return m_patient->text(); }
+
+QString StatusBanner::patientDisplayedText() const {
+  return static_cast<const ElidingLabel*>(m_patient)->displayedText();
+}
 QString StatusBanner::sideText() const { return m_side->text(); }
 QString StatusBanner::linkText() const { return m_link->text(); }
 QString StatusBanner::calibrationText() const { return m_calibration->text(); }

@@ -28,6 +28,8 @@ class StatusBanner : public QWidget {
   void setNow(const QDateTime& now);
 
   QString patientText() const;
+  // What the patient label shows at its current width: the text, or its start and "…".
+  QString patientDisplayedText() const;
   QString sideText() const;
   QString linkText() const;
   QString calibrationText() const;
