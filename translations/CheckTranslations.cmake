@@ -1,7 +1,10 @@
 # Keeps translations/turmell_es.ts in step with the sources.
 #
-#   cmake -DLUPDATE=<lupdate> -DTS=<file.ts> -DSOURCE_DIRS=<dir;dir> -DWORK_DIR=<dir>
-#         -DMODE=check|update -P CheckTranslations.cmake
+#   cmake -DLUPDATE=<lupdate> -DTS=<file.ts> -DSOURCE_DIRS=<dir;dir> [-DINCLUDE_DIRS=<dir;dir>]
+#         -DWORK_DIR=<dir> -DMODE=check|update -P CheckTranslations.cmake
+#
+# INCLUDE_DIRS lets lupdate read the headers that sources outside them include (without them it
+# cannot tell which namespace a class is in, and the contexts miss their namespace).
 #
 # check:  runs lupdate over the sources into a copy of the .ts and fails when the copy has
 #         unfinished, vanished or obsolete messages, or differs from the committed file (the
@@ -17,9 +20,13 @@ endforeach()
 if(NOT DEFINED MODE)
   set(MODE check)
 endif()
+set(include_args)
+foreach(dir IN LISTS INCLUDE_DIRS)
+  list(APPEND include_args "-I${dir}")
+endforeach()
 
 if(MODE STREQUAL "update")
-  execute_process(COMMAND "${LUPDATE}" -silent -locations none -no-obsolete ${SOURCE_DIRS} -ts "${TS}"
+  execute_process(COMMAND "${LUPDATE}" -silent -locations none -no-obsolete ${include_args} ${SOURCE_DIRS} -ts "${TS}"
                   RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "lupdate failed (${rc})")
@@ -35,7 +42,7 @@ file(MAKE_DIRECTORY "${WORK_DIR}")
 get_filename_component(name "${TS}" NAME)
 set(copy "${WORK_DIR}/${name}")
 file(COPY_FILE "${TS}" "${copy}")
-execute_process(COMMAND "${LUPDATE}" -silent -locations none ${SOURCE_DIRS} -ts "${copy}"
+execute_process(COMMAND "${LUPDATE}" -silent -locations none ${include_args} ${SOURCE_DIRS} -ts "${copy}"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "lupdate failed (${rc}): ${out}${err}")

@@ -611,6 +611,154 @@
     </message>
 </context>
 <context>
+    <name>turmell::model::PatientListModel</name>
+    <message>
+        <source>Identifier</source>
+        <translation>Identificador</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nombre</translation>
+    </message>
+    <message>
+        <source>Birth date</source>
+        <translation>Fecha de nacimiento</translation>
+    </message>
+    <message>
+        <source>Sex</source>
+        <translation>Sexo</translation>
+    </message>
+    <message>
+        <source>Height (mm)</source>
+        <translation>Altura (mm)</translation>
+    </message>
+    <message>
+        <source>Weight (kg)</source>
+        <translation>Peso (kg)</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notas</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not a date (YYYY-MM-DD)</source>
+        <translation>«%1» no es una fecha (AAAA-MM-DD)</translation>
+    </message>
+    <message>
+        <source>sex must be female, male, other or unknown, not &quot;%1&quot;</source>
+        <translation>el sexo debe ser female, male, other o unknown (femenino, masculino, otro, desconocido), no «%1»</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not a height in mm</source>
+        <translation>«%1» no es una altura en mm</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not a weight in kg</source>
+        <translation>«%1» no es un peso en kg</translation>
+    </message>
+</context>
+<context>
+    <name>turmell::model::ResultListModel</name>
+    <message>
+        <source>Computed (UTC)</source>
+        <translation>Calculado (UTC)</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Método</translation>
+    </message>
+    <message>
+        <source>TC axis direction</source>
+        <translation>Dirección del eje TC</translation>
+    </message>
+    <message>
+        <source>ST axis direction</source>
+        <translation>Dirección del eje ST</translation>
+    </message>
+    <message>
+        <source>Dorsiflexion (°)</source>
+        <translation>Dorsiflexión (°)</translation>
+    </message>
+    <message>
+        <source>Plantarflexion (°)</source>
+        <translation>Flexión plantar (°)</translation>
+    </message>
+    <message>
+        <source>Inversion (°)</source>
+        <translation>Inversión (°)</translation>
+    </message>
+    <message>
+        <source>Eversion (°)</source>
+        <translation>Eversión (°)</translation>
+    </message>
+    <message>
+        <source>RMS (mm)</source>
+        <translation>RMS (mm)</translation>
+    </message>
+</context>
+<context>
+    <name>turmell::model::SessionListModel</name>
+    <message>
+        <source>Date (UTC)</source>
+        <translation>Fecha (UTC)</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Lado</translation>
+    </message>
+    <message>
+        <source>Examiner</source>
+        <translation>Examinador</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Dispositivo</translation>
+    </message>
+    <message>
+        <source>Trials</source>
+        <translation>Ensayos</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notas</translation>
+    </message>
+    <message>
+        <source>the side must be left or right, not &quot;%1&quot;</source>
+        <translation>el lado debe ser left o right (izquierdo o derecho), no «%1»</translation>
+    </message>
+</context>
+<context>
+    <name>turmell::model::TrialListModel</name>
+    <message>
+        <source>Trial</source>
+        <translation>Ensayo</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Estado</translation>
+    </message>
+    <message>
+        <source>Start (UTC)</source>
+        <translation>Inicio (UTC)</translation>
+    </message>
+    <message>
+        <source>End (UTC)</source>
+        <translation>Fin (UTC)</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Muestras</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notas</translation>
+    </message>
+    <message>
+        <source>a %1 trial cannot become &quot;%2&quot;; only complete and rejected trials swap</source>
+        <translation>un ensayo %1 no puede pasar a «%2»; solo se intercambian ensayos completos y rechazados</translation>
+    </message>
+</context>
+<context>
     <name>turmell::ui::CalibrationWizard</name>
     <message>
         <source>Sensor calibration</source>
@@ -1391,10 +1539,6 @@
         <translation>seleccionados</translation>
     </message>
     <message>
-        <source>%1 trials</source>
-        <translation>ensayos: %1</translation>
-    </message>
-    <message>
         <source>Geodesic length on the PM surface: %1 mm</source>
         <translation>Longitud de la geodésica sobre la superficie PM: %1 mm</translation>
     </message>
@@ -1812,8 +1956,12 @@
         <translation>&lt;b&gt;Superficie PM (3D)&lt;/b&gt; con los ensayos sobre ella</translation>
     </message>
     <message>
-        <source>Plücker moment m = p × ω (mm)</source>
-        <translation>Momento de Plücker m = p × ω (mm)</translation>
+        <source>Plücker moment (mm)</source>
+        <translation>Momento de Plücker (mm)</translation>
+    </message>
+    <message>
+        <source>m = p × ω: with the direction ω, the axis&apos;s Plücker coordinates (ω : m)</source>
+        <translation>m = p × ω: con la dirección ω, las coordenadas de Plücker del eje (ω : m)</translation>
     </message>
 </context>
 <context>

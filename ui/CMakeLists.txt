@@ -60,16 +60,18 @@ target_sources(turmell_ui PRIVATE
 # need it too); turmell_ui carries it by linking turmell_report. English is the source language.
 set(TURMELL_TS_FILES "${PROJECT_SOURCE_DIR}/translations/turmell_es.ts")
 set(TURMELL_TS_SOURCE_DIRS "${PROJECT_SOURCE_DIR}/ui" "${PROJECT_SOURCE_DIR}/app/gui"
-    "${PROJECT_SOURCE_DIR}/core/src/report")
+    "${PROJECT_SOURCE_DIR}/core/src/report" "${PROJECT_SOURCE_DIR}/core/src/model")
 set(TURMELL_TS_SOURCE_DIRS ${TURMELL_TS_SOURCE_DIRS} PARENT_SCOPE)
+set(TURMELL_TS_INCLUDE_DIRS "${PROJECT_SOURCE_DIR}/core/include" PARENT_SCOPE)
 target_link_libraries(turmell_ui PUBLIC Turmell::report)
 find_program(TURMELL_LUPDATE lupdate HINTS /usr/lib/qt6/bin "${QT6_INSTALL_PREFIX}/lib/qt6/bin")
 set(TURMELL_LUPDATE "${TURMELL_LUPDATE}" CACHE FILEPATH "lupdate of Qt 6")
-# Regenerates the .ts from ui/, app/gui/ and core/src/report/ (the sources with user-visible
-# strings).
+# Regenerates the .ts from ui/, app/gui/, core/src/report/ and core/src/model/ (the sources with
+# user-visible strings: the record models' column headers are shown by the GUI).
 add_custom_target(turmell_update_translations
   COMMAND "${CMAKE_COMMAND}" -DLUPDATE=${TURMELL_LUPDATE} -DTS=${TURMELL_TS_FILES}
-          "-DSOURCE_DIRS=${TURMELL_TS_SOURCE_DIRS}" -DMODE=update
+          "-DSOURCE_DIRS=${TURMELL_TS_SOURCE_DIRS}"
+          "-DINCLUDE_DIRS=${PROJECT_SOURCE_DIR}/core/include" -DMODE=update
           -P "${PROJECT_SOURCE_DIR}/translations/CheckTranslations.cmake"
   COMMENT "Updating translations/turmell_es.ts"
   VERBATIM)

@@ -35,7 +35,7 @@ turmell_add_test(ui_render_tests XVFB
 add_test(NAME ui_translations_complete
   COMMAND "${CMAKE_COMMAND}" -DLUPDATE=${TURMELL_LUPDATE}
           -DTS=${PROJECT_SOURCE_DIR}/translations/turmell_es.ts
-          "-DSOURCE_DIRS=${PROJECT_SOURCE_DIR}/ui;${PROJECT_SOURCE_DIR}/app/gui;${PROJECT_SOURCE_DIR}/core/src/report"
+          "-DSOURCE_DIRS=${TURMELL_TS_SOURCE_DIRS}" "-DINCLUDE_DIRS=${TURMELL_TS_INCLUDE_DIRS}"
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/ts-check -DMODE=check
           -P "${PROJECT_SOURCE_DIR}/translations/CheckTranslations.cmake")
 set_tests_properties(ui_translations_complete PROPERTIES LABELS translations TIMEOUT 120)

@@ -25,6 +25,13 @@ ManifoldChart::ManifoldChart(QWidget* parent) : QChartView(new QChart(), parent)
   m_x->setTitleText(tr("θ1, talocrural (°)  — dorsiflexion +"));
   m_y = new QValueAxis(c);
   m_y->setTitleText(tr("θ2, subtalar (°)  — inversion +"));
+  // A little smaller than the default so that the vertical title fits the chart's height in
+  // Spanish too (Qt Charts cuts a title that does not fit).
+  for (QValueAxis* axis : {m_x, m_y}) {
+    QFont f = axis->titleFont();
+    f.setPointSizeF(f.pointSizeF() * 0.88);
+    axis->setTitleFont(f);
+  }
   c->addAxis(m_x, Qt::AlignBottom);
   c->addAxis(m_y, Qt::AlignLeft);
 
@@ -75,7 +82,8 @@ void ManifoldChart::setData(const ManifoldChartData& data) {
   for (const ChartTrajectory& t : data.trajectories) {
     auto* s = new QLineSeries(chart());
     const int k = static_cast<int>(t.kind);
-    s->setName(tr("%1 trials").arg(CaptureView::kindName(t.kind).toLower()));
+    // The kind alone, as in the report's chart: "… trials" did not fit the legend in Spanish.
+    s->setName(CaptureView::kindName(t.kind).toLower());
     s->setColor(colours[k]);
     s->replace(t.theta_deg);
     chart()->addSeries(s);

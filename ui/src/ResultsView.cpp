@@ -188,10 +188,12 @@ void ResultsView::fillAxes() {
   }
   const QStringList rows = {tr("Direction"),          tr("Sagittal point (mm)"),
                             tr("± direction (95 %)"), tr("± point (95 %)"),
-                            tr("Identifiable"),       tr("Plücker moment m = p × ω (mm)")};
+                            tr("Identifiable"),       tr("Plücker moment (mm)")};
   m_axes->setRowCount(static_cast<int>(rows.size()));
   m_axes->setColumnCount(static_cast<int>(columns.size()));
   m_axes->setVerticalHeaderLabels(rows);
+  if (QTableWidgetItem* h = m_axes->verticalHeaderItem(5))
+    h->setToolTip(tr("m = p × ω: with the direction ω, the axis's Plücker coordinates (ω : m)"));
   for (int c = 0; c < static_cast<int>(columns.size()); ++c) {
     const AxisResult& a = *columns[std::size_t(c)].axis;
     m_axes->setHorizontalHeaderItem(c, item(columns[std::size_t(c)].name));
