@@ -1,6 +1,8 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QFutureWatcher>
+#include <QImage>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QMessageBox>
@@ -11,6 +13,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QTranslator>
+#include <QtConcurrent/QtConcurrentRun>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -29,19 +32,29 @@
 namespace {
 
 // Saves the whole window, 3D views included (QScreen::grabWindow, not QWidget::grab, which
-// leaves window containers empty). Returns false with a message when it cannot.
-bool saveScreenshot(QWidget& window, const QString& path) {
+// leaves window containers empty), then exits with 0 when saved and `ok`, else 1. The grab is
+// on the GUI thread; the PNG encoding (~60 ms for a full window) runs on a worker so that the
+// GUI thread is not blocked by it either.
+void saveScreenshotAndExit(QWidget& window, const QString& path, bool ok) {
   QScreen* screen = window.screen();
   if (!screen) {
     std::fprintf(stderr, "turmell: no screen to take the screenshot from\n");
-    return false;
+    QApplication::exit(1);
+    return;
   }
-  const QPixmap shot = screen->grabWindow(window.winId());
-  if (shot.isNull() || !shot.save(path, "PNG")) {
-    std::fprintf(stderr, "turmell: cannot write screenshot %s\n", qPrintable(path));
-    return false;
+  const QImage shot = screen->grabWindow(window.winId()).toImage();
+  if (shot.isNull()) {
+    std::fprintf(stderr, "turmell: the window could not be grabbed for the screenshot\n");
+    QApplication::exit(1);
+    return;
   }
-  return true;
+  auto* watcher = new QFutureWatcher<bool>(&window);
+  QObject::connect(watcher, &QFutureWatcher<bool>::finished, &window, [watcher, path, ok] {
+    const bool saved = watcher->result();
+    if (!saved) std::fprintf(stderr, "turmell: cannot write screenshot %s\n", qPrintable(path));
+    QApplication::exit(saved && ok ? 0 : 1);
+  });
+  watcher->setFuture(QtConcurrent::run([shot, path] { return shot.save(path, "PNG"); }));
 }
 
 // Installs the application's and Qt's own translations for `language` ("en" needs none).
@@ -220,8 +233,7 @@ int main(int argc, char* argv[]) {
     finalView();
     // Give the window (and its 3D views) time to lay out and render a few frames.
     QTimer::singleShot(1500, &window, [&window, &parser, &screenshot, ok] {
-      const bool saved = saveScreenshot(window, parser.value(screenshot));
-      QApplication::exit(saved && ok ? 0 : 1);
+      saveScreenshotAndExit(window, parser.value(screenshot), ok);
     });
   };
 

@@ -54,4 +54,19 @@ TEST(Demo, SavesAScreenshotInSpanish) {
   EXPECT_FALSE(QImage(shot).isNull());
 }
 
+TEST(Demo, AScreenshotThatCannotBeWrittenIsNamedAndFailsTheRun) {
+  QTemporaryDir dir;
+  const QString shot = dir.filePath(QStringLiteral("no-such-folder/shot.png"));
+  QProcess p;
+  p.setProcessChannelMode(QProcess::MergedChannels);
+  p.start(guiPath(),
+          {QStringLiteral("--database"), dir.filePath(QStringLiteral("x.sqlite")),
+           QStringLiteral("--screenshot"), shot});
+  ASSERT_TRUE(p.waitForFinished(60000));
+  EXPECT_EQ(p.exitCode(), 1);
+  const QString out = QString::fromLocal8Bit(p.readAll());
+  EXPECT_TRUE(out.contains(QStringLiteral("cannot write screenshot")) && out.contains(shot))
+      << out.toStdString();
+}
+
 }  // namespace
