@@ -12,10 +12,13 @@ struct Anthropometry {
   double height_mm = 1750.0;  // H, body height
   double Q_mm = 5.0;          // distance r1–r2 in the sagittal plane (eq. 2)
   double R = 0.54;            // W/w, proportion of the malleolar segment (eq. 7)
-  double K_mm = 12.0;         // MLP to M2 vertical offset (eq. 6, 42)
-  double L_mm = 11.0;         // MLP to M2 horizontal offset (eq. 6, 42)
-  double O_mm = 16.0;         // MMP to M1 vertical offset (eq. 43)
-  double P_mm = 1.0;          // MMP to M1 horizontal offset (eq. 43)
+  // K, L: from the most lateral point to the lateral end of the TC segment; O, P: from the most
+  // medial point to its medial end. The paper names those ends M2, M1 in eq. 6 and M1, M2 in
+  // eqs. 42–43; the code follows eqs. 42–43: M1 = MLP − [L, 0, K], M2 = MMP − [−P, 0, O].
+  double K_mm = 12.0;  // MLP to M1, vertical (eq. 42)
+  double L_mm = 11.0;  // MLP to M1, horizontal (eq. 42)
+  double O_mm = 16.0;  // MMP to M2, vertical (eq. 43)
+  double P_mm = 1.0;   // MMP to M2, horizontal (eq. 43)
   // TC direction: ẑ rotated by tc_about_x_deg about x, then tc_about_z_deg about z (Listing 1).
   double tc_about_x_deg = 80.0;
   double tc_about_z_deg = -6.0;
