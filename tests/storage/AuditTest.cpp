@@ -150,6 +150,38 @@ TEST_P(Audit, ChainContinuesAcrossConnections) {
   EXPECT_EQ(r.sealed, 6);
 }
 
+TEST_P(Audit, AnAppendedEventIsSealedIntoTheChainByItsWrite) {
+  auto db = openOrFail();
+  ASSERT_TRUE(db);
+  ClinicalRecords records(*db);
+  const qint64 id = records.addPatient(samplePatient("H-1", "Anna")).id;
+  const AuditEvent event{QStringLiteral("Test Examiner"), QStringLiteral("patients"), id,
+                         QStringLiteral("EXPORT"),
+                         QJsonObject{{QStringLiteral("event"), QStringLiteral("report exported")},
+                                     {QStringLiteral("bytes"), 1234}}};
+  QString error;
+  ASSERT_TRUE(
+      db->write([&](QSqlDatabase& c, QString* e) { return appendAuditEvent(c, event, e); }, &error))
+      << error.toStdString();
+
+  const auto entries = auditEntries(*db, "patients", id);
+  ASSERT_EQ(entries.size(), 2u);
+  const AuditEntry& e = entries[1];
+  EXPECT_EQ(e.operation, "EXPORT");
+  EXPECT_EQ(e.who, "Test Examiner");
+  EXPECT_EQ(e.rowId, id);
+  EXPECT_TRUE(e.oldValues.isEmpty());
+  EXPECT_EQ(json(e.newValues).value("event").toString(), "report exported");
+  EXPECT_EQ(json(e.newValues).value("bytes").toInt(), 1234);
+  // The triggers' time format: UTC with milliseconds.
+  EXPECT_EQ(e.at.size(), entries[0].at.size()) << e.at.toStdString();
+  EXPECT_TRUE(e.at.endsWith("Z")) << e.at.toStdString();
+  EXPECT_TRUE(e.chainSeq.has_value());
+  const ChainReport chain = verifyAuditChain(*db);
+  EXPECT_TRUE(chain.ok) << chain.message.toStdString();
+  EXPECT_EQ(chain.unsealed, 0);
+}
+
 TURMELL_BOTH_BACKENDS(Audit);
 
 }  // namespace

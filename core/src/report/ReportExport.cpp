@@ -5,21 +5,19 @@
 #include <QCryptographicHash>
 #include <QDir>
 #include <QFileInfo>
-#include <QJsonDocument>
 #include <QJsonObject>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
 #include <QSaveFile>
-#include <QSqlError>
-#include <QSqlQuery>
 #include <QTextDocument>
 #include <cmath>
 #include <memory>
 
 #include "ReportLog.h"
 #include "turmell/Version.h"
+#include "turmell/storage/AuditLog.h"
 
 namespace turmell::report {
 namespace {
@@ -299,19 +297,11 @@ bool insertExportEntry(QSqlDatabase& db, const QString& who, const ReportData& d
                 {QStringLiteral("software_version"), QLatin1String(kVersion)}};
   if (data.result) v.insert(QStringLiteral("result_id"), data.result->id);
   if (format == ExportFormat::Pdf) v.insert(QStringLiteral("pages"), pages);
-  QSqlQuery q(db);
-  q.prepare(QStringLiteral(
-      "INSERT INTO audit_log (at, who, table_name, row_id, operation, old_values, new_values) "
-      "VALUES (?, ?, 'sessions', ?, 'EXPORT', NULL, ?)"));
-  q.addBindValue(
-      QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss.zzzZ")));
-  q.addBindValue(who);
-  q.addBindValue(data.session.id);
-  q.addBindValue(QString::fromUtf8(QJsonDocument(v).toJson(QJsonDocument::Compact)));
-  if (!q.exec()) {
-    if (error)
-      *error =
-          QStringLiteral("cannot record the export in the audit log: %1").arg(q.lastError().text());
+  const storage::AuditEvent event{who, QStringLiteral("sessions"), data.session.id,
+                                  QStringLiteral("EXPORT"), v};
+  QString why;
+  if (!storage::appendAuditEvent(db, event, &why)) {
+    if (error) *error = QStringLiteral("cannot record the export in the audit log: %1").arg(why);
     return false;
   }
   return true;

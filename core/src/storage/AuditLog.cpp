@@ -1,6 +1,8 @@
 #include "turmell/storage/AuditLog.h"
 
 #include <QCryptographicHash>
+#include <QDateTime>
+#include <QJsonDocument>
 #include <QSqlQuery>
 
 #include "SqlUtil.h"
@@ -39,6 +41,21 @@ const char* kColumns =
     "hash";
 
 }  // namespace
+
+bool appendAuditEvent(QSqlDatabase& connection, const AuditEvent& event, QString* error) {
+  QSqlQuery q(connection);
+  q.prepare(QStringLiteral(
+      "INSERT INTO audit_log (at, who, table_name, row_id, operation, old_values, new_values) "
+      "VALUES (?, ?, ?, ?, ?, NULL, ?)"));
+  q.addBindValue(
+      QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss.zzzZ")));
+  q.addBindValue(event.who);
+  q.addBindValue(event.table);
+  q.addBindValue(event.rowId);
+  q.addBindValue(event.operation);
+  q.addBindValue(QString::fromUtf8(QJsonDocument(event.newValues).toJson(QJsonDocument::Compact)));
+  return sql::execPrepared(q, error);
+}
 
 QString chainHash(const AuditEntry& e, const QString& prevHash) {
   QByteArray canonical("turmell-audit-v1;");

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <QJsonObject>
+#include <QSqlDatabase>
 #include <QString>
 #include <optional>
 #include <vector>
@@ -32,6 +34,20 @@ struct ChainReport {
   qint64 unsealed = 0;  // entries written outside Turmell, not yet sealed
   QString headHash;     // hash of the last sealed entry (record it elsewhere to detect truncation)
 };
+
+// An event that no table trigger sees (a report exported): who did what to which row.
+struct AuditEvent {
+  QString who;
+  QString table;
+  qint64 rowId = 0;
+  QString operation;      // e.g. EXPORT
+  QJsonObject newValues;  // what the event produced
+};
+
+// Appends `event` to the log, at the current UTC time in the triggers' format, on `connection`
+// inside a transaction of Database::write (or an audited Database::begin), whose commit seals it
+// into the hash chain. False, and *error (if given) with the database's message, on failure.
+bool appendAuditEvent(QSqlDatabase& connection, const AuditEvent& event, QString* error = nullptr);
 
 // The SHA-256 (hex) sealing `e` after `prevHash`.
 QString chainHash(const AuditEntry& e, const QString& prevHash);
