@@ -69,7 +69,14 @@ std::optional<Eigen::Matrix<double, 9, kSensorCount>> analyticJacobian(
   }
   assert(row == 9);
   const Eigen::FullPivLU<Eigen::Matrix<double, 9, 9>> lu(F);
-  if (!lu.isInvertible() || lu.rcond() < kMinReciprocalCondition) return std::nullopt;
+  if (!lu.isInvertible()) return std::nullopt;
+  // The exact 1-norm reciprocal condition, 1 / (‖F‖₁ ‖F⁻¹‖₁), rather than lu.rcond()'s estimate
+  // of it (never below the exact one): a 9 × 9 inverse is cheap, and GCC 12 warns inside
+  // Eigen's estimator (-Wmaybe-uninitialized, a false positive) wherever it is inlined.
+  const Eigen::Matrix<double, 9, 9> F_inv = lu.inverse();
+  const double rcond =
+      1.0 / (F.cwiseAbs().colwise().sum().maxCoeff() * F_inv.cwiseAbs().colwise().sum().maxCoeff());
+  if (!(rcond >= kMinReciprocalCondition)) return std::nullopt;
   return Eigen::Matrix<double, 9, kSensorCount>(lu.solve(G));
 }
 
