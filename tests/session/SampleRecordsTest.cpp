@@ -30,7 +30,7 @@ TEST(SampleRecords, MapsEachFailureOfBothSolversToItsStoredStatus) {
       {device::statusWord(device::TrilaterationStatus::NonFiniteLength), PoseStatus::NoSolution},
       {device::statusWord(device::TrilaterationStatus::LengthOutOfRange), PoseStatus::OutOfRange},
       {device::statusWord(device::TrilaterationStatus::SpheresDoNotMeet), PoseStatus::NoSolution},
-      {device::statusWord(device::TrilaterationStatus::Degenerate), PoseStatus::NoSolution},
+      {device::statusWord(device::TrilaterationStatus::Degenerate), PoseStatus::Degenerate},
       {device::statusWord(device::TrilaterationStatus::AboveBase), PoseStatus::NoSolution},
       {device::statusWord(device::PoseStatus::NonFiniteLength), PoseStatus::NoSolution},
       {device::statusWord(device::PoseStatus::LengthOutOfRange), PoseStatus::OutOfRange},

@@ -9,8 +9,9 @@ constexpr double kStandardGravity_mps2 = 9.80665;
 
 storage::PoseStatus poseStatusOf(const acquisition::Sample& s) {
   if (s.poseOk) return storage::PoseStatus::Ok;
-  if (QLatin1String(s.poseStatus) == QLatin1String("out_of_range"))
-    return storage::PoseStatus::OutOfRange;
+  const QLatin1String word(s.poseStatus);
+  if (word == QLatin1String("out_of_range")) return storage::PoseStatus::OutOfRange;
+  if (word == QLatin1String("degenerate")) return storage::PoseStatus::Degenerate;
   return storage::PoseStatus::NoSolution;
 }
 

@@ -14,8 +14,9 @@ struct SampleRecords {
 
 // The raw sample (counts, IMUs, the frame's wire bytes if the pipeline kept them) and the pose
 // record (vertices A, B, C; status; RMS residual) of `sample`. The pose status is Ok when the
-// pose was solved, OutOfRange when a wire length was outside its sensor's range, NoSolution for
-// every other failure; the RMS residual is the pipeline's fit_mm, and none for an unsolved pose.
+// pose was solved, OutOfRange when a wire length was outside its sensor's range, Degenerate when
+// the analytic solver's sphere centres were (nearly) collinear, NoSolution for every other
+// failure; the RMS residual is the pipeline's fit_mm, and none for an unsolved pose.
 SampleRecords toRecords(const acquisition::Sample& sample);
 
 }  // namespace turmell::session
