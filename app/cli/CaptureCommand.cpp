@@ -50,7 +50,12 @@ int runCapture(const QStringList& arguments) {
   const QCommandLineOption examiner(QStringLiteral("examiner"),
                                     QStringLiteral("Who captures (for the audit log)."),
                                     QStringLiteral("NAME"));
-  parser.addOptions({simulate, port, database, patient, side, trial, seconds, examiner});
+  const QCommandLineOption pose(
+      QStringLiteral("pose"),
+      QStringLiteral("How poses are solved: lsq (all seven wires, least squares; default, as the "
+                     "GUI) or analytic (the paper's trilateration)."),
+      QStringLiteral("METHOD"), QStringLiteral("lsq"));
+  parser.addOptions({simulate, port, database, patient, side, trial, seconds, examiner, pose});
   if (auto exit = parseOptionsOrExit(parser, arguments, command)) return *exit;
 
   if (parser.isSet(simulate) == parser.isSet(port)) {
@@ -74,6 +79,14 @@ int runCapture(const QStringList& arguments) {
   if (!duration || *duration <= 0 || *duration > 3600) {
     printError(command, QStringLiteral("--seconds \"%1\" is not a duration in (0, 3600] s")
                             .arg(parser.value(seconds)));
+    return kExitUsage;
+  }
+  acquisition::PoseMethod poseMethod = acquisition::PoseMethod::LeastSquares;
+  if (parser.value(pose) == QLatin1String("analytic")) {
+    poseMethod = acquisition::PoseMethod::Analytic;
+  } else if (parser.value(pose) != QLatin1String("lsq")) {
+    printError(command,
+               QStringLiteral("--pose \"%1\" is not lsq or analytic").arg(parser.value(pose)));
     return kExitUsage;
   }
   storage::DatabaseConfig config;
@@ -142,6 +155,7 @@ int runCapture(const QStringList& arguments) {
   const device::DeviceProfile profile = device::defaultDeviceProfile();
   acquisition::PipelineOptions pipeline;
   pipeline.keepRawFrames = true;
+  pipeline.pose = poseMethod;
   acquisition::DeviceLink link(profile, pipeline);
   std::unique_ptr<acquisition::Transport> transport;
   if (parser.isSet(simulate)) {

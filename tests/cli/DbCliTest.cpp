@@ -247,6 +247,33 @@ TEST(CaptureCli, SimulatedTrialIsStoredAsItArrives) {
   EXPECT_FALSE(stored.front().rawFrame.isEmpty());
   for (std::size_t i = 1; i < stored.size(); ++i)
     EXPECT_GT(stored[i].deviceSequence, stored[i - 1].deviceSequence);
+
+  // Poses by least squares over the seven wires, as in the GUI: the stored RMS wire residual is
+  // a non-negative fraction of a millimetre (the analytic solution stores its signed side
+  // mismatch there instead, up to ~11 mm in the same 1 s trial).
+  const auto poses = ClinicalRecords(*opened).poses(o.value("trial").toInteger());
+  ASSERT_FALSE(poses.empty());
+  int solved = 0;
+  for (const PoseRecord& p : poses) {
+    if (p.status != PoseStatus::Ok) continue;
+    ++solved;
+    ASSERT_TRUE(p.rms_mm.has_value());
+    EXPECT_GE(*p.rms_mm, 0.0);
+    EXPECT_LT(*p.rms_mm, 1.0);
+  }
+  EXPECT_GT(solved, int(poses.size()) * 9 / 10);
+}
+
+TEST(CaptureCli, TheAnalyticPoseCanBeChosenAndAnUnknownMethodIsNamed) {
+  QTemporaryDir dir;
+  const QString db = dir.filePath("capture.sqlite");
+  const CliResult r = runCli({"capture", "--simulate", "--database", db, "--patient", "P",
+                              "--trial", "neutral", "--seconds", "0.5", "--pose", "analytic"});
+  EXPECT_EQ(r.exitCode, 0) << r.errLine().toStdString();
+  const CliResult bad = runCli({"capture", "--simulate", "--database", db, "--patient", "P",
+                                "--trial", "neutral", "--seconds", "1", "--pose", "magic"});
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_TRUE(bad.errLine().contains("magic")) << bad.errLine().toStdString();
 }
 
 TEST(CaptureCli, UsageErrorsAreNamed) {
