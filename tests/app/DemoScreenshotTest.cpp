@@ -59,9 +59,8 @@ TEST(Demo, AScreenshotThatCannotBeWrittenIsNamedAndFailsTheRun) {
   const QString shot = dir.filePath(QStringLiteral("no-such-folder/shot.png"));
   QProcess p;
   p.setProcessChannelMode(QProcess::MergedChannels);
-  p.start(guiPath(),
-          {QStringLiteral("--database"), dir.filePath(QStringLiteral("x.sqlite")),
-           QStringLiteral("--screenshot"), shot});
+  p.start(guiPath(), {QStringLiteral("--database"), dir.filePath(QStringLiteral("x.sqlite")),
+                      QStringLiteral("--screenshot"), shot});
   ASSERT_TRUE(p.waitForFinished(60000));
   EXPECT_EQ(p.exitCode(), 1);
   const QString out = QString::fromLocal8Bit(p.readAll());

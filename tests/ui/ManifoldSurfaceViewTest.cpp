@@ -28,8 +28,8 @@ ManifoldSurfaceData flatGrid(int rows, int cols, double half_mm, double z_mm = 0
 bool isTrajectoryRed(QRgb c) { return qRed(c) > 180 && qGreen(c) < 90 && qBlue(c) < 90; }
 
 void sendMouse(QWidget& w, QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {
-  QMouseEvent e(type, at, w.mapToGlobal(at), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton,
-                buttons, Qt::NoModifier);
+  QMouseEvent e(type, at, w.mapToGlobal(at),
+                type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons, Qt::NoModifier);
   QApplication::sendEvent(&w, &e);
 }
 

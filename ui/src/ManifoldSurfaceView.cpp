@@ -73,8 +73,8 @@ void ManifoldSurfaceView::setData(const ManifoldSurfaceData& data) {
         q.normal_base = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
         // Colour runs with the chart coordinates: θ1 (rows) blue → orange, θ2 (cols) lighter.
         const double u = (r + 0.5) / (rows - 1), v = (c + 0.5) / (cols - 1);
-        q.colour = QColor::fromRgbF(float(0.25 + 0.65 * u), float(0.45 + 0.25 * v),
-                                    float(0.85 - 0.6 * u));
+        q.colour =
+            QColor::fromRgbF(float(0.25 + 0.65 * u), float(0.45 + 0.25 * v), float(0.85 - 0.6 * u));
         m_quads.push_back(q);
         extent.insert(extent.end(), q.corners_base_mm.begin(), q.corners_base_mm.end());
       }
@@ -124,8 +124,8 @@ void ManifoldSurfaceView::resetView() {
 ManifoldSurfaceView::Basis ManifoldSurfaceView::basis() const {
   const double az = degToRad(m_azimuth_deg), el = degToRad(m_elevation_deg);
   Basis b;
-  b.toViewer = Eigen::Vector3d(std::cos(el) * std::cos(az), -std::cos(el) * std::sin(az),
-                               std::sin(el));
+  b.toViewer =
+      Eigen::Vector3d(std::cos(el) * std::cos(az), -std::cos(el) * std::sin(az), std::sin(el));
   // |elevation| ≤ 89°, so toViewer is never parallel to z.
   b.right = Eigen::Vector3d::UnitZ().cross(b.toViewer).normalized();
   b.up = b.toViewer.cross(b.right).normalized();
@@ -182,8 +182,8 @@ void ManifoldSurfaceView::paintEvent(QPaintEvent*) {
   const double lift_mm = 0.03 * m_radius_mm;
   for (std::size_t i = 0; i < m_segments.size(); ++i) {
     const Segment& g = m_segments[i];
-    items.push_back({((g.from_base_mm + g.to_base_mm) / 2.0).dot(b.toViewer) + lift_mm,
-                     -1 - int(i)});
+    items.push_back(
+        {((g.from_base_mm + g.to_base_mm) / 2.0).dot(b.toViewer) + lift_mm, -1 - int(i)});
   }
   std::stable_sort(items.begin(), items.end(),
                    [](const Item& l, const Item& r) { return l.depth < r.depth; });
@@ -194,9 +194,9 @@ void ManifoldSurfaceView::paintEvent(QPaintEvent*) {
     if (item.index >= 0) {
       const Quad& q = m_quads[std::size_t(item.index)];
       const double shade = 0.45 + 0.55 * std::abs(q.normal_base.dot(light));
-      const QColor fill = QColor::fromRgbF(float(q.colour.redF() * shade),
-                                           float(q.colour.greenF() * shade),
-                                           float(q.colour.blueF() * shade));
+      const QColor fill =
+          QColor::fromRgbF(float(q.colour.redF() * shade), float(q.colour.greenF() * shade),
+                           float(q.colour.blueF() * shade));
       const QPointF corners[4] = {px(q.corners_base_mm[0]), px(q.corners_base_mm[1]),
                                   px(q.corners_base_mm[2]), px(q.corners_base_mm[3])};
       p.setPen(gridPen);
@@ -212,9 +212,10 @@ void ManifoldSurfaceView::paintEvent(QPaintEvent*) {
   // The base frame's axes, bottom left, so the orientation is never a guess.
   p.setBrush(Qt::NoBrush);
   const QPointF origin(34, height() - 30);
-  const std::pair<Eigen::Vector3d, QString> axes[] = {{Eigen::Vector3d::UnitX(), QStringLiteral("x")},
-                                                      {Eigen::Vector3d::UnitY(), QStringLiteral("y")},
-                                                      {Eigen::Vector3d::UnitZ(), QStringLiteral("z")}};
+  const std::pair<Eigen::Vector3d, QString> axes[] = {
+      {Eigen::Vector3d::UnitX(), QStringLiteral("x")},
+      {Eigen::Vector3d::UnitY(), QStringLiteral("y")},
+      {Eigen::Vector3d::UnitZ(), QStringLiteral("z")}};
   const QColor axisColours[] = {QColor(0xc0, 0x39, 0x2b), QColor(0x27, 0xae, 0x60),
                                 QColor(0x29, 0x80, 0xb9)};
   for (int i = 0; i < 3; ++i) {
