@@ -14,6 +14,7 @@ turmell_add_test(acquisition_tests
 turmell_add_test(acquisition_serial_tests
   SOURCES
     AcquisitionTestUtil.h
+    PtyDevice.h
     SerialTransportTest.cpp
   LIBS Turmell::core Qt6::SerialPort
   TIMEOUT 300)

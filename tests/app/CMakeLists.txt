@@ -23,7 +23,7 @@ endif()
 if(TARGET turmell_gui_app)
   # With turmell --port DEV [--baud N]: the executable connects at start, refuses bad options.
   turmell_add_test(app_reconnect_tests XVFB TIMEOUT 600
-    SOURCES ReconnectNoticeTest.cpp PortOptionTest.cpp PtyDevice.h
+    SOURCES ReconnectNoticeTest.cpp PortOptionTest.cpp
     LIBS Turmell::gui_app Qt6::SerialPort Qt6::Test)
   target_include_directories(app_reconnect_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/acquisition)
   add_dependencies(app_reconnect_tests turmell)

@@ -15,6 +15,7 @@
 namespace turmell::app {
 namespace {
 
+using acquisition::test::PtyDevice;
 using acquisition::test::PtyPair;
 
 QString guiPath() { return QStringLiteral(TURMELL_GUI_PATH); }

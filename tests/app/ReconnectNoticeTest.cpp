@@ -25,6 +25,7 @@
 namespace turmell::app {
 namespace {
 
+using acquisition::test::PtyDevice;
 using acquisition::test::PtyPair;
 
 // Generous: the machine is shared by several builds.
