@@ -138,10 +138,13 @@ double ManifoldSurfaceView::scale() const {
 }
 
 QPointF ManifoldSurfaceView::project(const Eigen::Vector3d& p_base_mm) const {
-  const Basis b = basis();
+  return project(basis(), scale(), p_base_mm);
+}
+
+QPointF ManifoldSurfaceView::project(const Basis& b, double scale,
+                                     const Eigen::Vector3d& p_base_mm) const {
   const Eigen::Vector3d d = p_base_mm - m_centre_base_mm;
-  const double s = scale();
-  return {width() / 2.0 + s * d.dot(b.right), height() / 2.0 - s * d.dot(b.up)};
+  return {width() / 2.0 + scale * d.dot(b.right), height() / 2.0 - scale * d.dot(b.up)};
 }
 
 void ManifoldSurfaceView::paintEvent(QPaintEvent*) {
@@ -158,11 +161,7 @@ void ManifoldSurfaceView::paintEvent(QPaintEvent*) {
 
   const Basis b = basis();
   const double s = scale();
-  const double cx = width() / 2.0, cy = height() / 2.0;
-  auto px = [&](const Eigen::Vector3d& q) {
-    const Eigen::Vector3d d = q - m_centre_base_mm;
-    return QPointF(cx + s * d.dot(b.right), cy - s * d.dot(b.up));
-  };
+  auto px = [&](const Eigen::Vector3d& q) { return project(b, s, q); };
   // Light from over the viewer's left shoulder; both faces are lit (the sheet has no inside).
   const Eigen::Vector3d light = (0.8 * b.toViewer + 0.45 * b.up - 0.3 * b.right).normalized();
 

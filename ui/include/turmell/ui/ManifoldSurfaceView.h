@@ -73,6 +73,8 @@ class ManifoldSurfaceView : public QWidget {
   };
   Basis basis() const;
   double scale() const;  // pixels per mm
+  // project() with the basis and scale computed once per paint.
+  QPointF project(const Basis& b, double scale, const Eigen::Vector3d& p_base_mm) const;
 
   std::vector<Quad> m_quads;
   std::vector<Segment> m_segments;
