@@ -6,7 +6,7 @@ add_subdirectory(support)
 # One folder per area; each adds its executables with turmell_add_test().
 set(TURMELL_TEST_AREAS
   geometry kinematics protocol device acquisition analysis model storage session report firmware
-  cli)
+  cli packaging)
 if(TURMELL_BUILD_GUI)
   list(APPEND TURMELL_TEST_AREAS ui app)
 endif()
