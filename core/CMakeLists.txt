@@ -3,6 +3,9 @@
 add_library(turmell_core STATIC)
 add_library(Turmell::core ALIAS turmell_core)
 turmell_target_settings(turmell_core)
+target_sources(turmell_core PRIVATE
+  include/turmell/InstalledData.h
+  src/InstalledData.cpp)
 
 target_include_directories(turmell_core
   PUBLIC

@@ -8,6 +8,8 @@
 #include <utility>
 #include <variant>
 
+#include "turmell/device/ProfileLookup.h"
+
 namespace turmell::cli {
 namespace {
 
@@ -123,7 +125,7 @@ std::optional<int> anthropometryOption(const QCommandLineParser& parser,
 std::optional<int> deviceProfileOption(const QCommandLineParser& parser,
                                        const QCommandLineOption& option, const QString& command,
                                        device::DeviceProfile* profile) {
-  return fileOption(parser, option, command, device::loadDeviceProfile,
+  return fileOption(parser, option, command, device::findDeviceProfile,
                     device::defaultDeviceProfile(), profile);
 }
 

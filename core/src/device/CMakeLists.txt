@@ -6,6 +6,7 @@ target_sources(turmell_core PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/device/Conditioning.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/device/NoiseStudy.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/device/SensorCalibration.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/device/ProfileLookup.h
   DeviceLog.h
   DeviceLog.cpp
   DeviceProfile.cpp
@@ -14,7 +15,8 @@ target_sources(turmell_core PRIVATE
   PoseEstimator.cpp
   Conditioning.cpp
   NoiseStudy.cpp
-  SensorCalibration.cpp)
+  SensorCalibration.cpp
+  ProfileLookup.cpp)
 
 # The prototype's profile travels inside the library (:/devices/prototype.json), so that the app
 # and the CLI work without any file.

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ReportLog.h"
+#include "turmell/InstalledData.h"
 
 namespace turmell::report {
 
@@ -24,8 +25,12 @@ ReportText::ReportText(Language language)
                                              : QLocale(QLocale::English, QLocale::UnitedKingdom)) {
   m_locale.setNumberOptions(QLocale::OmitGroupSeparator);
   if (language == Language::Spanish) {
+    // The installed translation first (share/turmell/translations), else the embedded copy.
+    QString file = locateInstalledData(QStringLiteral("translations/turmell_es.qm"),
+                                       /*xdg=*/false);
+    if (file.isEmpty()) file = QStringLiteral(":/i18n/turmell_es.qm");
     auto translator = std::make_shared<QTranslator>();
-    if (translator->load(QStringLiteral(":/i18n/turmell_es.qm")))
+    if (translator->load(file))
       m_translator = std::move(translator);
     else
       qCWarning(lcReport) << "the Spanish translation is missing from this build";

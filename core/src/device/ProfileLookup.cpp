@@ -1,0 +1,35 @@
+#include "turmell/device/ProfileLookup.h"
+
+#include <QDir>
+#include <QFileInfo>
+
+#include "turmell/InstalledData.h"
+
+namespace turmell::device {
+
+std::variant<DeviceProfile, QString> findDeviceProfile(const QString& pathOrName) {
+  const bool isPath = pathOrName.contains(QLatin1Char('/')) ||
+                      pathOrName.endsWith(QLatin1String(".json")) || QFileInfo::exists(pathOrName);
+  if (isPath) return loadDeviceProfile(pathOrName);
+  const QString file =
+      locateInstalledData(QStringLiteral("devices/%1.json").arg(pathOrName), /*xdg=*/true);
+  if (!file.isEmpty()) return loadDeviceProfile(file);
+  const QStringList names = installedDeviceProfileNames();
+  return QStringLiteral("no device profile file or installed profile named \"%1\" (%2)")
+      .arg(pathOrName, names.isEmpty()
+                           ? QStringLiteral("no profiles are installed")
+                           : QStringLiteral("installed: %1").arg(names.join(QStringLiteral(", "))));
+}
+
+QStringList installedDeviceProfileNames() {
+  QStringList names;
+  for (const QString& folder : installedDataFolders(QStringLiteral("devices"))) {
+    for (const QFileInfo& f : QDir(folder).entryInfoList({QStringLiteral("*.json")}, QDir::Files))
+      names << f.completeBaseName();
+  }
+  names.sort();
+  names.removeDuplicates();
+  return names;
+}
+
+}  // namespace turmell::device
