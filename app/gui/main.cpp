@@ -15,11 +15,13 @@
 #include <QTranslator>
 #include <QtConcurrent/QtConcurrentRun>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <optional>
 
 #include "SessionController.h"
 #include "StallMonitor.h"
+#include "turmell/InstalledData.h"
 #include "turmell/Version.h"
 #include "turmell/analysis/SolverLogging.h"
 #include "turmell/device/DeviceProfile.h"
@@ -60,8 +62,12 @@ void saveScreenshotAndExit(QWidget& window, const QString& path, bool ok) {
 // Installs the application's and Qt's own translations for `language` ("en" needs none).
 void installTranslations(QApplication& app, const QString& language) {
   if (language != QLatin1String("es")) return;
+  // The installed translation first (share/turmell/translations), else the embedded copy.
+  QString file = turmell::locateInstalledData(QStringLiteral("translations/turmell_es.qm"),
+                                              /*xdg=*/false);
+  if (file.isEmpty()) file = QStringLiteral(":/i18n/turmell_es.qm");
   auto* ours = new QTranslator(&app);
-  if (ours->load(QStringLiteral(":/i18n/turmell_es.qm"))) {
+  if (ours->load(file)) {
     QApplication::installTranslator(ours);
   } else {
     std::fprintf(stderr, "turmell: the Spanish translation is missing from this build\n");
@@ -74,13 +80,45 @@ void installTranslations(QApplication& app, const QString& language) {
   QLocale::setDefault(QLocale(QLocale::Spanish, QLocale::Spain));
 }
 
+// True when the command line asks only for text (--help, --help-all, --version): that needs no
+// display, and Qt Gui would abort without one.
+bool asksForTextOnly(int argc, char* argv[]) {
+  for (int i = 1; i < argc; ++i) {
+    const char* a = argv[i];
+    if (std::strcmp(a, "-h") == 0 || std::strcmp(a, "--help") == 0 ||
+        std::strcmp(a, "--help-all") == 0 || std::strcmp(a, "-v") == 0 ||
+        std::strcmp(a, "--version") == 0 || std::strcmp(a, "-?") == 0)
+      return true;
+  }
+  return false;
+}
+
+// False when Qt Gui has no way to show a window: no X11 or Wayland display and no platform
+// chosen with QT_QPA_PLATFORM (offscreen, xcb, ...).
+bool hasDisplay() {
+  return !qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") ||
+         !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+}
+
 }  // namespace
 
 int main(int argc, char* argv[]) {
   turmell::analysis::initialiseSolverLogging(argv[0]);
   // Qt3D's OpenGL renderer: the RHI one renders captures upside down under Mesa.
   if (qEnvironmentVariableIsEmpty("QT3D_RENDERER")) qputenv("QT3D_RENDERER", "opengl");
-  QApplication app(argc, argv);
+  const bool textOnly = asksForTextOnly(argc, argv);
+  if (!textOnly && !hasDisplay()) {
+    std::fprintf(stderr,
+                 "turmell: no display to show the window on (DISPLAY and WAYLAND_DISPLAY are "
+                 "not set). Start it from a desktop session, under xvfb-run, or with "
+                 "QT_QPA_PLATFORM=offscreen; turmell-cli needs no display.\n");
+    return 1;
+  }
+  // --help and --version are answered by a QCoreApplication (parser.process() exits there);
+  // everything else runs in a QApplication.
+  std::unique_ptr<QCoreApplication> application =
+      textOnly ? std::make_unique<QCoreApplication>(argc, argv)
+               : std::make_unique<QApplication>(argc, argv);
   QApplication::setApplicationName(QString::fromLatin1(turmell::kApplicationName));
   QApplication::setOrganizationName(QString::fromLatin1(turmell::kOrganizationName));
   QApplication::setApplicationVersion(QString::fromLatin1(turmell::kVersion));
@@ -129,7 +167,8 @@ int main(int argc, char* argv[]) {
   parser.addOption(database);
   parser.addOption(language);
   parser.addOption(view);
-  parser.process(app);
+  parser.process(*application);
+  QApplication& app = *static_cast<QApplication*>(application.get());
 
   // --port DEV [--baud N]: a fixed serial port to connect to at start.
   std::optional<turmell::ui::ConnectionRequest> startConnection;
