@@ -40,7 +40,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
 if(TURMELL_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets 3DCore 3DRender 3DExtras 3DInput Charts
-               PrintSupport Test)
+               PrintSupport Test Svg)
 endif()
 
 # The version and build facts every executable reports.
@@ -54,6 +54,8 @@ add_subdirectory(app)
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/firmware/CMakeLists.txt")
   add_subdirectory(firmware)
 endif()
+
+include(TurmellPackaging)
 
 if(TURMELL_BUILD_TESTS)
   enable_testing()

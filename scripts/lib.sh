@@ -97,6 +97,10 @@ turmell_run_tests() {
     cat "$root/build/ci/warnings.log" >&2
     turmell_die "compiler warnings are errors in CI"
   fi
+  # The package guard: everything this build used must come from scripts/packages-*.txt on a
+  # fresh machine, whatever else this machine has installed (scripts/check-packages.sh).
+  turmell_log "checking that a fresh machine gets every package the build uses"
+  "$root/scripts/check-packages.sh" "$root/build/ci"
   if [ -x "$root/tests/storage/start-postgres.sh" ]; then
     turmell_log "starting the local PostgreSQL server for the storage tests"
     local pgenv
@@ -106,4 +110,9 @@ turmell_run_tests() {
   turmell_log "running the tests"
   ctest --test-dir "$root/build/ci" --output-on-failure --parallel "$(turmell_jobs)" \
     --timeout 900 "$@"
+  # The Debian package: built, linted, installed, run from outside the tree and removed.
+  # TURMELL_SKIP_DEB=1 leaves it out (for quick runs of a part of the suite by hand).
+  if [ "${TURMELL_SKIP_DEB:-0}" != 1 ]; then
+    "$root/scripts/test-deb.sh" "$root"
+  fi
 }

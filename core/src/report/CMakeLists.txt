@@ -30,3 +30,5 @@ qt_add_resources(turmell_report turmell_translations
   PREFIX /i18n
   BASE "${CMAKE_CURRENT_BINARY_DIR}"
   FILES ${turmell_qm_files})
+# The same .qm files are installed (cmake/TurmellPackaging.cmake).
+set_property(GLOBAL APPEND PROPERTY TURMELL_QM_FILES ${turmell_qm_files})
