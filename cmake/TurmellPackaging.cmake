@@ -66,7 +66,7 @@ macro(turmell_man_page target summary)
     OUTPUT "${page}.gz"
     COMMAND ${CMAKE_COMMAND} -E make_directory "${TURMELL_PACKAGING_DIR}/man"
     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
-            "${PROJECT_SOURCE_DIR}/scripts/make-manpage.sh" $<TARGET_FILE:${target}> ${target}
+            bash "${PROJECT_SOURCE_DIR}/scripts/make-manpage.sh" $<TARGET_FILE:${target}> ${target}
             ${PROJECT_VERSION} "${summary}" "${page}"
     COMMAND ${TURMELL_GZIP} -9nf "${page}"
     DEPENDS ${target} "${PROJECT_SOURCE_DIR}/scripts/make-manpage.sh"

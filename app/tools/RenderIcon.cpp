@@ -1,9 +1,9 @@
 // Renders the application icon (an SVG) into the PNG sizes of the freedesktop hicolor theme at
 // build time, so that the package's bitmaps always come from the one drawn source.
 //   turmell-render-icon ICON.svg OUT_DIR SIZE...   writes OUT_DIR/<SIZE>x<SIZE>/<name>.png
+#include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
-#include <QGuiApplication>
 #include <QImage>
 #include <QPainter>
 #include <QSvgRenderer>
@@ -14,8 +14,9 @@ int main(int argc, char* argv[]) {
     std::fprintf(stderr, "usage: turmell-render-icon ICON.svg OUT_DIR SIZE...\n");
     return 2;
   }
-  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  QGuiApplication app(argc, argv);
+  // Painting shapes into a QImage needs no display and no Qt Gui application (the icon has no
+  // text, so no fonts).
+  QCoreApplication app(argc, argv);
   const QString source = QString::fromLocal8Bit(argv[1]);
   QSvgRenderer renderer(source);
   if (!renderer.isValid()) {
