@@ -33,3 +33,13 @@ if(TARGET turmell_gui_app)
     SOURCES ReportExportTest.cpp
     LIBS Turmell::gui_app Qt6::Test)
 endif()
+
+# turmell --help, --version and a start with no display at all (no Xvfb: that is the point).
+if(TARGET turmell)
+  turmell_add_test(app_no_display_tests
+    SOURCES NoDisplayTest.cpp
+    LIBS Qt6::Core Turmell::core)
+  target_compile_definitions(app_no_display_tests PRIVATE
+    TURMELL_GUI_PATH="$<TARGET_FILE:turmell>")
+  add_dependencies(app_no_display_tests turmell)
+endif()
