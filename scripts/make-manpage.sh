@@ -12,7 +12,8 @@ export QT_QPA_PLATFORM=offscreen
 # that would start with a control character (. or ') protected.
 roff() { sed -e 's/\\/\\e/g' -e 's/-/\\-/g' -e "s/^\\([.']\\)/\\\\\\&\\1/"; }
 
-help=$("$program" --help)
+# The usage line names the program as it was started (a build path): use its name instead.
+help=$("$program" --help | sed "1s|^Usage: [^ ]*|Usage: $name|")
 date=$(date -u -d "@${SOURCE_DATE_EPOCH:-$(date +%s)}" +%Y-%m-%d)
 upper=$(echo "$name" | tr '[:lower:]' '[:upper:]')
 tmp="$out.tmp"
@@ -29,7 +30,7 @@ tmp="$out.tmp"
     printf '.SH COMMANDS\n'
     for c in $commands; do
       printf '.SS %s\n.nf\n' "$c"
-      "$program" "$c" --help | roff
+      "$program" "$c" --help | sed "1s|^Usage: [^ ]*|Usage: $name|" | roff
       printf '.fi\n'
     done
   fi
