@@ -36,7 +36,7 @@ TOOLS=(
   pdftotext pdftoppm identify compare convert
   pg_ctlcluster pg_lsclusters pg_createcluster psql createdb runuser
   avr-gcc avr-g++ avr-objcopy avr-size simavr
-  dpkg-shlibdeps dpkg-deb lintian desktop-file-validate appstreamcli
+  dpkg-shlibdeps dpkg-deb cpack lintian desktop-file-validate appstreamcli man
 )
 
 lists=()
