@@ -102,16 +102,16 @@ set(CPACK_PACKAGE_VENDOR "Turmell")
 set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
 set(CPACK_PACKAGE_CONTACT "Turmell developers <packaging@turmell.org>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "measure the two axes of the ankle in vivo")
+# CPack puts the summary on the Description line and indents each line of this extended text.
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-    "measure the two axes of the ankle in vivo\n\
- Turmell is the desktop software for the Turmell-Meter, a portable device\n\
- that measures a patient's talocrural and subtalar ankle axes on a bed, on\n\
- the floor or in a remote clinic. It calibrates the device's seven draw-wire\n\
- sensors and two IMUs, captures trials, fits the two axes with their\n\
- uncertainty and the range of motion, keeps patient records in SQLite or on a\n\
- PostgreSQL server and writes PDF and CSV reports. The package holds the\n\
- desktop application (turmell) and the scriptable command line (turmell-cli),\n\
- both with a built-in simulated device.")
+    "Turmell is the desktop software for the Turmell-Meter, a portable device
+that measures a patient's talocrural and subtalar ankle axes on a bed, on
+the floor or in a remote clinic. It calibrates the device's seven draw-wire
+sensors and two IMUs, captures trials, fits the two axes with their
+uncertainty and the range of motion, keeps patient records in SQLite or on a
+PostgreSQL server and writes PDF and CSV reports. The package holds the
+desktop application (turmell) and the scriptable command line (turmell-cli),
+both with a built-in simulated device.")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)

@@ -38,15 +38,11 @@ turmell_log "package: $deb ($(du -k "$deb" | cut -f1) kB)"
 turmell_log "lintian"
 lint="$root/build/release/lintian.log"
 # lintian exits 0 with warnings and 1 with errors; both are read from its output.
-lintian --no-tag-display-limit --display-info "$deb" >"$lint" 2>&1 || true
+lintian --tag-display-limit 0 --display-info "$deb" >"$lint" 2>&1 || true
 cat "$lint" >&2
 if grep -q '^E: ' "$lint"; then turmell_die "test-deb: lintian reports errors (above)"; fi
-# Only the warnings docs/development.md explains may stay.
-kept='binary-without-manpage|no-copyright-file'
-if grep '^W: ' "$lint" | grep -vE "W: turmell: ($kept)" | grep -q .; then
-  grep '^W: ' "$lint" | grep -vE "W: turmell: ($kept)" >&2
-  turmell_die "test-deb: lintian warnings not listed in docs/development.md (above)"
-fi
+# No warning is kept (docs/development.md lists the information tags that remain, and why).
+if grep -q '^W: ' "$lint"; then turmell_die "test-deb: lintian reports warnings (above)"; fi
 
 extract=$(mktemp -d)
 trap 'rm -rf "$extract"' EXIT
