@@ -10,14 +10,14 @@
 
 namespace {
 
-struct Run {
+struct GuiRun {
   int exitCode = -1;
   bool crashed = true;
   QString out;
   QString err;
 };
 
-Run runWithoutDisplay(const QStringList& args) {
+GuiRun runWithoutDisplay(const QStringList& args) {
   QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
   env.remove(QStringLiteral("DISPLAY"));
   env.remove(QStringLiteral("WAYLAND_DISPLAY"));
@@ -25,7 +25,7 @@ Run runWithoutDisplay(const QStringList& args) {
   QProcess p;
   p.setProcessEnvironment(env);
   p.start(QStringLiteral(TURMELL_GUI_PATH), args);
-  Run r;
+  GuiRun r;
   if (!p.waitForStarted(10000) || !p.waitForFinished(120000)) {
     p.kill();
     p.waitForFinished();
@@ -40,7 +40,7 @@ Run runWithoutDisplay(const QStringList& args) {
 
 TEST(GuiWithoutDisplay, HelpListsTheOptions) {
   for (const char* flag : {"--help", "-h"}) {
-    const Run r = runWithoutDisplay({QString::fromLatin1(flag)});
+    const GuiRun r = runWithoutDisplay({QString::fromLatin1(flag)});
     ASSERT_FALSE(r.crashed) << flag << ": " << r.err.toStdString();
     EXPECT_EQ(r.exitCode, 0) << flag;
     EXPECT_TRUE(r.out.contains(QLatin1String("--demo"))) << r.out.toStdString();
@@ -49,7 +49,7 @@ TEST(GuiWithoutDisplay, HelpListsTheOptions) {
 }
 
 TEST(GuiWithoutDisplay, VersionPrintsTheVersion) {
-  const Run r = runWithoutDisplay({QStringLiteral("--version")});
+  const GuiRun r = runWithoutDisplay({QStringLiteral("--version")});
   ASSERT_FALSE(r.crashed) << r.err.toStdString();
   EXPECT_EQ(r.exitCode, 0);
   EXPECT_TRUE(r.out.contains(QString::fromLatin1(turmell::kVersion))) << r.out.toStdString();
@@ -57,7 +57,7 @@ TEST(GuiWithoutDisplay, VersionPrintsTheVersion) {
 
 TEST(GuiWithoutDisplay, AStartSaysThereIsNoDisplayAndExits1) {
   for (const QStringList& args : {QStringList{}, QStringList{QStringLiteral("--demo")}}) {
-    const Run r = runWithoutDisplay(args);
+    const GuiRun r = runWithoutDisplay(args);
     ASSERT_FALSE(r.crashed) << r.err.toStdString();
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.err.startsWith(QLatin1String("turmell: no display"))) << r.err.toStdString();
