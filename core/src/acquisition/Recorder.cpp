@@ -46,11 +46,10 @@ void Recorder::check(bool ok) {
   emit failed(message);
 }
 
-QString Recorder::stop() {
+void Recorder::stop() {
   for (auto& c : m_connections) QObject::disconnect(c);
-  const QString error = m_writer.flush() ? QString() : m_writer.error();
+  m_writer.flush();
   m_writer.close();
-  return error;
 }
 
 }  // namespace turmell::acquisition

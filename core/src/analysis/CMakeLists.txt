@@ -22,6 +22,4 @@ target_sources(turmell_core PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/analysis/Registration.h
   Registration.cpp
   ${PROJECT_SOURCE_DIR}/core/include/turmell/analysis/TrialQuality.h
-  TrialQuality.cpp
-  ${PROJECT_SOURCE_DIR}/core/include/turmell/analysis/PoseGates.h
-  PoseGates.cpp)
+  TrialQuality.cpp)
