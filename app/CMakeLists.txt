@@ -2,7 +2,5 @@
 add_subdirectory(cli)
 if(TURMELL_BUILD_GUI)
   add_subdirectory(gui)
-endif()
-if(TURMELL_BUILD_GUI)
   add_subdirectory(tools)
 endif()
