@@ -241,6 +241,28 @@ std::array<int, 4> extremeSamples(const std::vector<Eigen::Vector2d>& angles_deg
   return idx;
 }
 
+// The samples asked for each extreme's covariance (see the final solve).
+constexpr int kExtremeCandidates = 4;
+
+// Indices of the `count` samples with the largest value of extreme k (0: θ1, 1: −θ1, 2: θ2,
+// 3: −θ2), largest first, only those beyond neutral (value > 0).
+std::vector<int> samplesNearExtreme(const std::vector<Eigen::Vector2d>& angles_deg, int k,
+                                    int count) {
+  auto value = [&](std::size_t i) {
+    const Eigen::Vector2d& a = angles_deg[i];
+    return k == 0 ? a.x() : k == 1 ? -a.x() : k == 2 ? a.y() : -a.y();
+  };
+  std::vector<int> idx;
+  for (std::size_t i = 0; i < angles_deg.size(); ++i)
+    if (value(i) > 0.0) idx.push_back(static_cast<int>(i));
+  const auto n = static_cast<std::ptrdiff_t>(std::min<std::size_t>(idx.size(), count));
+  std::partial_sort(idx.begin(), idx.begin() + n, idx.end(), [&](int a, int b) {
+    return value(static_cast<std::size_t>(a)) > value(static_cast<std::size_t>(b));
+  });
+  idx.resize(static_cast<std::size_t>(n));
+  return idx;
+}
+
 // Even subsample of at most `count` of the given indices, keeping the first and the last.
 std::vector<int> evenSubsample(const std::vector<int>& all, int count) {
   if (static_cast<int>(all.size()) <= count) return all;
@@ -605,14 +627,20 @@ FitResult fitPoe(const std::vector<LabelledPose>& poses, const FitOptions& o,
   std::vector<Eigen::Vector2d> startDeg(poses.size());
   for (std::size_t i = 0; i < poses.size(); ++i)
     startDeg[i] = input.startAngles_rad[i] * (180.0 / geometry::kPi);
-  const std::array<int, 4> extremes = extremeSamples(startDeg);
+  // Near a peak several samples are within the noise of the extreme, and the final solve may
+  // pick another of them than the start did: the covariance is asked for the few samples nearest
+  // each extreme, not the one alone (one fit of the multi-visit demo stored its plantarflexion
+  // without an interval that way).
   input.covarianceAngles.clear();
-  for (int e : extremes) {
-    const bool seen = std::find(input.covarianceAngles.begin(), input.covarianceAngles.end(), e) !=
-                      input.covarianceAngles.end();
-    if (e >= 0 && !seen && poses[static_cast<std::size_t>(e)].trial != Trial::Neutral)
-      input.covarianceAngles.push_back(e);
+  for (int k = 0; k < 4; ++k) {
+    for (int e : samplesNearExtreme(startDeg, k, kExtremeCandidates)) {
+      const bool seen = std::find(input.covarianceAngles.begin(), input.covarianceAngles.end(),
+                                  e) != input.covarianceAngles.end();
+      if (!seen && poses[static_cast<std::size_t>(e)].trial != Trial::Neutral)
+        input.covarianceAngles.push_back(e);
+    }
   }
+  const std::array<int, 4> extremes = extremeSamples(startDeg);
   input.computeCovariance = o.computeCovariance;
   detail::PoeSolveOutput fin = detail::solvePoe(input);
   done += subsampled ? 2.0 : 1.0;
@@ -679,10 +707,15 @@ FitResult fitPoe(const std::vector<LabelledPose>& poses, const FitOptions& o,
     for (int k = 0; k < 4; ++k) {
       const int e = finalExtremes[static_cast<std::size_t>(k)];
       const auto it = std::find(input.covarianceAngles.begin(), input.covarianceAngles.end(), e);
+      // The final extreme beyond the candidates: the start's extreme of the same value stands in
+      // for it (the same peak, its θ's variance the same to within the noise).
+      const auto start = std::find(input.covarianceAngles.begin(), input.covarianceAngles.end(),
+                                   extremes[static_cast<std::size_t>(k)]);
+      const auto at = it != input.covarianceAngles.end() ? it : start;
       if (e < 0) {
         rom[static_cast<std::size_t>(k)]->ci95_deg = 0.0;  // neutral: θ = 0 by definition
-      } else if (it != input.covarianceAngles.end()) {
-        const auto j = static_cast<std::size_t>(it - input.covarianceAngles.begin());
+      } else if (at != input.covarianceAngles.end()) {
+        const auto j = static_cast<std::size_t>(at - input.covarianceAngles.begin());
         const double var = variance * fin.angleCov_rad2[j](k / 2, k / 2);
         rom[static_cast<std::size_t>(k)]->ci95_deg = 1.96 * radToDeg(std::sqrt(var));
       }
