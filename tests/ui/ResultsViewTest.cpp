@@ -414,8 +414,18 @@ TEST(ResultsView, LeadsWithTheClinicalSummaryAndFoldsTheVectorsAway) {
   const QString sources = view.findChild<QLabel*>(QStringLiteral("clinicalSources"))->text();
   EXPECT_TRUE(sources.contains(QStringLiteral("AAOS"))) << sources.toStdString();
   EXPECT_TRUE(sources.contains(QStringLiteral("Isman & Inman 1969"))) << sources.toStdString();
-  EXPECT_EQ(t->columnCount(), 4);
+  // Each value against its reference in the last column (ClinicalBarDelegate's roles), every
+  // column within the table's width.
+  ASSERT_EQ(t->columnCount(), 5);
   EXPECT_FALSE(t->horizontalScrollBar()->isVisible());
+  int columns = 0;
+  for (int c = 0; c < t->columnCount(); ++c) columns += t->columnWidth(c);
+  EXPECT_LE(columns, t->viewport()->width());
+  EXPECT_DOUBLE_EQ(t->item(1, 4)->data(Qt::UserRole + 40).toDouble(), 15.0);        // value
+  EXPECT_DOUBLE_EQ(t->item(1, 4)->data(Qt::UserRole + 42).toDouble(), 20.0);        // reference
+  EXPECT_TRUE(t->item(1, 4)->data(Qt::UserRole + 43).toBool());                     // a ROM value
+  EXPECT_FALSE(t->item(6, 4)->data(Qt::UserRole + 43).toBool());                    // an angle
+  EXPECT_FALSE(t->item(0, 4) && t->item(0, 4)->data(Qt::UserRole + 43).isValid());  // heading
   // The vectors are there, folded away, and open on demand.
   EXPECT_FALSE(view.technicalDetailsShown());
   EXPECT_FALSE(view.axesTable()->isVisible());

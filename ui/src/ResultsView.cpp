@@ -18,6 +18,7 @@
 #include <cmath>
 #include <limits>
 
+#include "ClinicalBarDelegate.h"
 #include "turmell/ui/ManifoldChart.h"
 #include "turmell/ui/ManifoldSurfaceView.h"
 #include "turmell/ui/NumberFormat.h"
@@ -66,22 +67,20 @@ QString methodName(const QString& method) {
                                             : ResultsView::tr("two-axis PoE fit");
 }
 
-// The clinical name of a quantity by its key (the CLI's keys), in the user's language.
-QString clinicalName(const QString& key) {
-  if (key == QLatin1String("dorsiflexion_deg")) return ResultsView::tr("Dorsiflexion");
-  if (key == QLatin1String("plantarflexion_deg")) return ResultsView::tr("Plantarflexion");
-  if (key == QLatin1String("inversion_deg")) return ResultsView::tr("Inversion");
-  if (key == QLatin1String("eversion_deg")) return ResultsView::tr("Eversion");
-  if (key == QLatin1String("tc_about_x_deg")) return ResultsView::tr("TC axis to the shank axis");
-  if (key == QLatin1String("tc_about_z_deg"))
-    return ResultsView::tr("TC deviation in the transverse plane");
+}  // namespace
+
+QString ResultsView::clinicalName(const QString& key) {
+  if (key == QLatin1String("dorsiflexion_deg")) return tr("Dorsiflexion");
+  if (key == QLatin1String("plantarflexion_deg")) return tr("Plantarflexion");
+  if (key == QLatin1String("inversion_deg")) return tr("Inversion");
+  if (key == QLatin1String("eversion_deg")) return tr("Eversion");
+  if (key == QLatin1String("tc_about_x_deg")) return tr("TC axis to the shank axis");
+  if (key == QLatin1String("tc_about_z_deg")) return tr("TC deviation in the transverse plane");
   if (key == QLatin1String("st_about_y_deg"))
-    return ResultsView::tr("ST inclination above the transverse plane");
-  if (key == QLatin1String("st_about_z_deg")) return ResultsView::tr("ST medial deviation");
+    return tr("ST inclination above the transverse plane");
+  if (key == QLatin1String("st_about_z_deg")) return tr("ST medial deviation");
   return key;
 }
-
-}  // namespace
 
 ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("ResultsView"));
@@ -132,7 +131,23 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   m_clinicalLabel = new QLabel(left);
   m_clinicalLabel->setWordWrap(true);
   col->addWidget(m_clinicalLabel);
-  m_clinical = makeTable(left, {tr("Quantity"), tr("Value (°)"), tr("± 95 %"), tr("Reference")});
+  m_clinical = makeTable(left, {tr("Quantity"), tr("Value (°)"), tr("± 95 %"), tr("Reference"),
+                                tr("Against the reference")});
+  m_clinical->setItemDelegateForColumn(4, new ClinicalBarDelegate(m_clinical));
+  // Every column in sight at any width of the pane: the names give way (elided, whole in the
+  // tooltip), the numbers and the picture keep their width.
+  QHeaderView* clinicalHeader = m_clinical->horizontalHeader();
+  clinicalHeader->setStretchLastSection(false);
+  clinicalHeader->setSectionResizeMode(0, QHeaderView::Stretch);
+  for (int c = 1; c <= 3; ++c)
+    clinicalHeader->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+  clinicalHeader->setSectionResizeMode(4, QHeaderView::Fixed);
+  clinicalHeader->resizeSection(4, 130);
+  m_clinical->setTextElideMode(Qt::ElideRight);
+  m_clinical->horizontalHeaderItem(4)->setToolTip(
+      tr("ROM: bar with its 95 % interval, green line at the normal value. Axis angles: point "
+         "with its 95 % interval, green line at the published mean (means only: no normal band "
+         "is published)."));
   m_clinical->setObjectName(QStringLiteral("clinicalTable"));
   m_clinical->verticalHeader()->setVisible(false);
   m_clinical->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
@@ -365,8 +380,10 @@ void ResultsView::fillClinical() {
     }
     const int row = m_clinical->rowCount();
     m_clinical->insertRow(row);
-    m_clinical->setItem(
-        row, 0, item(QStringLiteral("  ") + (l.name.isEmpty() ? clinicalName(l.key) : l.name)));
+    const QString name = l.name.isEmpty() ? clinicalName(l.key) : l.name;
+    QTableWidgetItem* nameItem = item(QStringLiteral("  ") + name);
+    nameItem->setToolTip(name);
+    m_clinical->setItem(row, 0, nameItem);
     m_clinical->setItem(row, 1, item(l.value_deg ? formatNumber(*l.value_deg, 1) : tr("—")));
     m_clinical->setItem(row, 2, item(l.ci95_deg ? formatNumber(*l.ci95_deg, 1) : tr("—")));
     QString reference = tr("—");
@@ -380,10 +397,16 @@ void ResultsView::fillClinical() {
     QTableWidgetItem* ref = item(reference);
     ref->setToolTip(l.referenceSource);
     m_clinical->setItem(row, 3, ref);
+    QTableWidgetItem* bar = item(QString());
+    bar->setData(ClinicalBarDelegate::RangeOfMotionRole, l.rangeOfMotion);
+    if (l.value_deg) bar->setData(ClinicalBarDelegate::ValueRole, *l.value_deg);
+    if (l.ci95_deg) bar->setData(ClinicalBarDelegate::Ci95Role, *l.ci95_deg);
+    if (l.reference_deg) bar->setData(ClinicalBarDelegate::ReferenceRole, *l.reference_deg);
+    bar->setToolTip(ref->toolTip());
+    m_clinical->setItem(row, 4, bar);
     if (!l.referenceSource.isEmpty() && !sources.contains(l.referenceSource))
       sources << l.referenceSource;
   }
-  m_clinical->resizeColumnsToContents();
   fitHeight(m_clinical);
   if (!sources.isEmpty()) {
     m_sources->setText(QStringLiteral("<small>%1 %2</small>")

@@ -30,6 +30,10 @@ class ResultsView : public QWidget {
   Q_OBJECT
 
  public:
+  // The clinical name of a quantity by its key (the CLI's keys: "dorsiflexion_deg", …,
+  // "tc_about_x_deg", …), in the user's language; an unknown key as it is.
+  static QString clinicalName(const QString& key);
+
   explicit ResultsView(QWidget* parent = nullptr);
 
   // The result the tables show (the session's stored result), and optionally the other method's
