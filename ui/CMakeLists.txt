@@ -29,6 +29,7 @@ target_sources(turmell_ui PRIVATE
   include/turmell/ui/PatientDialog.h
   include/turmell/ui/PatientPanel.h
   include/turmell/ui/PlatformView.h
+  include/turmell/ui/ProgressView.h
   include/turmell/ui/RegistrationWizard.h
   include/turmell/ui/TipPlacementPicture.h
   include/turmell/ui/ReportView.h
@@ -41,6 +42,8 @@ target_sources(turmell_ui PRIVATE
   src/AppSettings.cpp
   src/CalibrationWizard.cpp
   src/CaptureView.cpp
+  src/ClinicalBarDelegate.cpp
+  src/ClinicalBarDelegate.h
   src/ConnectionDialog.cpp
   src/LivePlots.cpp
   src/LiveView.cpp
@@ -52,6 +55,7 @@ target_sources(turmell_ui PRIVATE
   src/PatientDialog.cpp
   src/PatientPanel.cpp
   src/PlatformView.cpp
+  src/ProgressView.cpp
   src/RegistrationWizard.cpp
   src/TipPlacementPicture.cpp
   src/ReportView.cpp

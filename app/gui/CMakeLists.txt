@@ -3,10 +3,13 @@
 add_library(turmell_gui_app STATIC
   LinkWorker.cpp
   LinkWorker.h
+  ProgressPreparation.cpp
+  ProgressPreparation.h
   ResultPreparation.cpp
   ResultPreparation.h
   EnumMapping.h
   SessionController.cpp
+  SessionDemo.cpp
   SessionController.h
   StallMonitor.h
   WizardSource.cpp

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <tuple>
 
 #include "turmell/analysis/AnatomicalAngles.h"
 #include "turmell/analysis/ClinicalComparison.h"
@@ -176,6 +177,37 @@ ui::AnalysisResult toUi(const storage::Result& stored) {
   return r;
 }
 
+std::pair<std::optional<double>, QString> clinicalReference(analysis::ClinicalQuantity q) {
+  using analysis::ClinicalQuantity;
+  const report::RomReference norm = report::romReference();
+  const QString romSource =
+      QCoreApplication::translate("turmell::ui::ResultsView", "ROM: AAOS 1965 normal values");
+  switch (q) {
+    case ClinicalQuantity::Dorsiflexion:
+      return {norm.dorsiflexion_deg, romSource};
+    case ClinicalQuantity::Plantarflexion:
+      return {norm.plantarflexion_deg, romSource};
+    case ClinicalQuantity::Inversion:
+      return {norm.inversion_deg, romSource};
+    case ClinicalQuantity::Eversion:
+      return {norm.eversion_deg, romSource};
+    default:
+      break;
+  }
+  const QString key = analysis::clinicalQuantityKey(q);
+  for (const analysis::PublishedAngle& p : analysis::publishedAxisAngles()) {
+    if (key != QLatin1String(p.key)) continue;
+    return {p.mean_deg,
+            p.spread_deg
+                ? QCoreApplication::translate("turmell::ui::ResultsView", "axis angles: %1")
+                      .arg(QLatin1String(p.source))
+                : QCoreApplication::translate(
+                      "turmell::ui::ResultsView",
+                      "axis angles: Isman & Inman 1969, means only (no spread published)")};
+  }
+  return {std::nullopt, QString()};
+}
+
 ui::ClinicalView clinicalView(const storage::Result& result, storage::Side side,
                               const std::optional<storage::Result>& otherSide,
                               std::optional<storage::Side> involved) {
@@ -184,8 +216,6 @@ ui::ClinicalView clinicalView(const storage::Result& result, storage::Side side,
   view.side = side == storage::Side::Left ? ui::Side::Left : ui::Side::Right;
   view.frame = QStringLiteral("device");
   const analysis::ClinicalSummary summary = session::clinicalSummaryOf(result, side);
-  const report::RomReference norm = report::romReference();
-  const std::span<const analysis::PublishedAngle> published = analysis::publishedAxisAngles();
   for (const ClinicalQuantity q : analysis::kClinicalQuantities) {
     ui::ClinicalLine line;
     line.key = analysis::clinicalQuantityKey(q);
@@ -193,38 +223,7 @@ ui::ClinicalView clinicalView(const storage::Result& result, storage::Side side,
     const analysis::ClinicalValue& v = summary[q];
     if (v.known()) line.value_deg = v.value_deg;
     if (v.hasInterval()) line.ci95_deg = v.ci95_deg;
-    switch (q) {
-      case ClinicalQuantity::Dorsiflexion:
-        line.reference_deg = norm.dorsiflexion_deg;
-        break;
-      case ClinicalQuantity::Plantarflexion:
-        line.reference_deg = norm.plantarflexion_deg;
-        break;
-      case ClinicalQuantity::Inversion:
-        line.reference_deg = norm.inversion_deg;
-        break;
-      case ClinicalQuantity::Eversion:
-        line.reference_deg = norm.eversion_deg;
-        break;
-      default:
-        break;
-    }
-    if (line.rangeOfMotion) {
-      line.referenceSource =
-          QCoreApplication::translate("turmell::ui::ResultsView", "ROM: AAOS 1965 normal values");
-    } else {
-      for (const analysis::PublishedAngle& p : published) {
-        if (line.key != QLatin1String(p.key)) continue;
-        line.reference_deg = p.mean_deg;
-        line.referenceSource =
-            p.spread_deg
-                ? QCoreApplication::translate("turmell::ui::ResultsView", "axis angles: %1")
-                      .arg(QLatin1String(p.source))
-                : QCoreApplication::translate(
-                      "turmell::ui::ResultsView",
-                      "axis angles: Isman & Inman 1969, means only (no spread published)");
-      }
-    }
+    std::tie(line.reference_deg, line.referenceSource) = clinicalReference(q);
     view.lines.push_back(line);
   }
   if (otherSide && involved) {

@@ -1,9 +1,12 @@
 #pragma once
 
 #include <QPointF>
+#include <QString>
 #include <optional>
+#include <utility>
 
 #include "turmell/analysis/AxisFit.h"
+#include "turmell/analysis/ClinicalSummary.h"
 #include "turmell/analysis/TwoAxisModel.h"
 #include "turmell/session/SessionAnalysis.h"
 #include "turmell/storage/Records.h"
@@ -31,6 +34,10 @@ struct PreparedResult {
 ui::AnalysisResult toUi(const analysis::FitResult& fit);
 // A stored result as the tables show it (resultId, computedAt and version included).
 ui::AnalysisResult toUi(const storage::Result& result);
+
+// The reference value a quantity is shown against (AAOS ROM, the published axis-angle means) and
+// its source, short and in the user's language.
+std::pair<std::optional<double>, QString> clinicalReference(analysis::ClinicalQuantity quantity);
 
 // A stored result of a session on `side` as a clinician reads it (session::clinicalSummaryOf:
 // the ROM in the clinical sense of the side, the four axis angles mirrored for a left ankle)

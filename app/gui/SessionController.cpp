@@ -28,6 +28,7 @@
 #endif
 
 #include "EnumMapping.h"
+#include "ProgressPreparation.h"
 #include "WizardSource.h"
 #include "turmell/Version.h"
 #include "turmell/acquisition/SerialTransport.h"
@@ -54,6 +55,7 @@
 #include "turmell/ui/PatientDialog.h"
 #include "turmell/ui/PatientPanel.h"
 #include "turmell/ui/PlatformView.h"
+#include "turmell/ui/ProgressView.h"
 #include "turmell/ui/RegistrationWizard.h"
 #include "turmell/ui/ReportView.h"
 #include "turmell/ui/ResultsView.h"
@@ -315,6 +317,7 @@ SessionController::SessionController(ui::MainWindow& window, ui::AppSettings set
 
 SessionController::~SessionController() {
   m_cancelFit = true;
+  m_stopDemo = true;
   m_fit.waitForFinished();
   if (m_writer) m_writer->finish(storage::TrialStatus::Interrupted);
   QMetaObject::invokeMethod(m_worker, &LinkWorker::close, Qt::BlockingQueuedConnection);
@@ -358,12 +361,22 @@ void SessionController::reloadPatients() {
 }
 
 void SessionController::reloadSessions() {
+  refreshProgress();
   if (!m_sessionModel) return;
   if (m_patient && m_sessionModel->patientId() == m_patient->id) {
     m_sessionModel->refresh();
   } else {
     m_sessionModel->setPatient(m_patient ? m_patient->id : 0);
   }
+}
+
+void SessionController::refreshProgress() {
+  ui::ProgressView* view = m_window.progressView();
+  if (!m_records || !m_patient) {
+    view->setProgress({});
+    return;
+  }
+  view->setProgress(progressViewState(*m_records, *m_patient));
 }
 
 QVariant SessionController::SessionLabels::data(const QModelIndex& index, int role) const {
@@ -846,6 +859,7 @@ void SessionController::editPatient() {
       reloadPatients();
       refreshWorkspace();
       updateContext();
+      refreshProgress();  // the involved side may have changed
       m_window.notice()->showNotice(tr("The record of %1 is saved.").arg(m_patient->name),
                                     ui::NoticeBar::Level::Info);
       return;
@@ -1136,6 +1150,7 @@ void SessionController::restoreDatabase() {
   // again: every view starts from the restored records.
   setWorkspace(nullptr);
   m_patient.reset();
+  refreshProgress();
   m_patients.setSourceModel(nullptr);
   m_sessions.setSourceModel(nullptr);
   m_patientModel.reset();
@@ -1405,6 +1420,7 @@ void SessionController::showResult(const PreparedResult& prepared, bool comparis
       shown.shown.computedAt = prepared.toStore->computedAt;
       shown.shown.softwareVersion = prepared.toStore->softwareVersion;
       refreshWorkspace();
+      refreshProgress();
       std::vector<ui::ResultHistoryEntry> history;
       for (const storage::Result& r : m_workspace->results)
         history.push_back({r.id, r.computedAt, r.softwareVersion, r.method});
@@ -1490,50 +1506,6 @@ void SessionController::showReportPreview() {
       });
   m_previewTasks.addFuture(task);
   watcher->setFuture(task);
-}
-
-void SessionController::runDemo() {
-  m_demo = true;
-  if (!m_records) {
-    emit demoFinished(false);
-    return;
-  }
-  // The demo patient and a session of the right ankle.
-  std::optional<storage::Patient> patient =
-      m_records->patientByIdentifier(QStringLiteral("DEMO-0001"));
-  if (!patient) {
-    storage::Patient p;
-    p.name = tr("Demo Patient");
-    p.identifier = QStringLiteral("DEMO-0001");
-    p.height_mm = 1750.0;
-    if (m_modelRecords != m_records.get()) reloadPatients();  // models over these records
-    const storage::WriteResult r = m_patientModel->addPatient(p);
-    if (!r) {
-      m_window.notice()->showNotice(r.error, ui::NoticeBar::Level::Error);
-      emit demoFinished(false);
-      return;
-    }
-    patient = m_records->patient(r.id);
-  }
-  if (m_patientModel) {
-    const QModelIndex source = m_patientModel->index(m_patientModel->rowOf(patient->id), 0);
-    const QModelIndex row = m_patients.mapFromSource(source);
-    if (row.isValid()) m_window.patientPanel()->selectPatientRow(row.row());
-  }
-  selectPatient(patient->id);
-  m_examiner = tr("Demo examiner");
-  if (createSession(storage::Side::Right, m_examiner,
-                    tr("Scripted demo session on the simulated device.")) == 0) {
-    emit demoFinished(false);
-    return;
-  }
-
-  ui::ConnectionRequest sim;
-  sim.kind = ui::LinkKind::Simulated;
-  connectTo(sim);
-  m_window.showView(ui::MainWindow::View::Capture);
-  m_accepted.clear();
-  QTimer::singleShot(800, m_window.captureView(), &ui::CaptureView::begin);
 }
 
 }  // namespace turmell::app

@@ -52,6 +52,11 @@ class SessionController : public QObject {
   // The scripted demo session: demo patient, right ankle, simulated device, neutral, flexion and
   // inversion trials, analysis; ends on the Results view and emits demoFinished().
   void runDemo();
+  // A demo patient followed over `visits` visits (1 to 12) of both ankles on the simulated device
+  // (session::runDemoVisits: the involved left ankle's ROM catches up with the right one's),
+  // made on a worker; then its newest session of the involved side is opened and the Progress
+  // view shown, and demoFinished() emitted.
+  void runDemoVisits(int visits);
 
   // Connects the link as the connection dialog would (turmell --port at start, the tests).
   void connectTo(const ui::ConnectionRequest& request);
@@ -73,7 +78,8 @@ class SessionController : public QObject {
 
  private:
   void reloadPatients();
-  void reloadSessions();
+  void reloadSessions();  // also the Progress view (the patient's visits)
+  void refreshProgress();
   void selectPatient(qint64 id);
   void selectSession(qint64 id);
   void updateContext();
@@ -193,6 +199,7 @@ class SessionController : public QObject {
   int m_previewRequest = 0;
   QFutureSynchronizer<QTextDocument*> m_previewTasks;
   std::atomic<bool> m_cancelFit{false};
+  std::atomic<bool> m_stopDemo{false};  // the demo visits' worker stops at its next step
   std::atomic<int> m_fitProgress_permille{0};
   bool m_fitIsComparison = false;
   // What the running (or last) fit was given: the session's stored poses and the ids its result

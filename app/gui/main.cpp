@@ -150,6 +150,12 @@ int main(int argc, char* argv[]) {
       QStringLiteral("demo"),
       QStringLiteral("Run a scripted session on the simulated device (demo patient, neutral, "
                      "flexion, inversion, analysis) and end on the Results view."));
+  const QCommandLineOption visits(
+      QStringLiteral("visits"),
+      QStringLiteral("With --demo: instead of the live session, a demo patient measured on the "
+                     "simulated device over N visits (1 to 12, two weeks apart) of both ankles, "
+                     "the involved left one catching up; ends on the Progress view."),
+      QStringLiteral("N"));
   const QCommandLineOption database(
       QStringLiteral("database"),
       QStringLiteral("The records database (an SQLite file, or postgresql:host=... ). Default: "
@@ -161,7 +167,8 @@ int main(int argc, char* argv[]) {
                                     QStringLiteral("LANG"));
   const QCommandLineOption view(
       QStringLiteral("view"),
-      QStringLiteral("The workspace view to show at the end: live, capture, results or report."),
+      QStringLiteral("The workspace view to show at the end: live, capture, results, report or "
+                     "progress."),
       QStringLiteral("VIEW"));
   const QCommandLineOption port(
       QStringLiteral("port"),
@@ -189,6 +196,7 @@ int main(int argc, char* argv[]) {
   parser.addOption(port);
   parser.addOption(baud);
   parser.addOption(demo);
+  parser.addOption(visits);
   parser.addOption(database);
   parser.addOption(language);
   parser.addOption(view);
@@ -214,6 +222,21 @@ int main(int argc, char* argv[]) {
   if (parser.isSet(port) && parser.value(port).trimmed().isEmpty()) {
     std::fprintf(stderr, "turmell: --port needs a serial port path\n");
     return 2;
+  }
+
+  int demoVisits = 0;
+  if (parser.isSet(visits)) {
+    bool ok = false;
+    demoVisits = parser.value(visits).toInt(&ok);
+    if (!parser.isSet(demo)) {
+      std::fprintf(stderr, "turmell: --visits needs --demo\n");
+      return 2;
+    }
+    if (!ok || demoVisits < 1 || demoVisits > 12) {
+      std::fprintf(stderr, "turmell: --visits %s is not a number of visits from 1 to 12\n",
+                   qPrintable(parser.value(visits)));
+      return 2;
+    }
   }
 
   std::optional<qint64> openSessionId;
@@ -326,6 +349,7 @@ int main(int argc, char* argv[]) {
     if (v == QLatin1String("capture")) window.showView(View::Capture);
     if (v == QLatin1String("results")) window.showView(View::Results);
     if (v == QLatin1String("report")) window.showView(View::Report);
+    if (v == QLatin1String("progress")) window.showView(View::Progress);
   };
   auto takeScreenshotAndExit = [&](bool ok) {
     finalView();
@@ -359,7 +383,11 @@ int main(int argc, char* argv[]) {
                          finalView();
                        }
                      });
-    QTimer::singleShot(300, &controller, &turmell::app::SessionController::runDemo);
+    if (demoVisits > 0)
+      QTimer::singleShot(300, &controller,
+                         [&controller, demoVisits] { controller.runDemoVisits(demoVisits); });
+    else
+      QTimer::singleShot(300, &controller, &turmell::app::SessionController::runDemo);
   } else if (parser.isSet(screenshot)) {
     const auto opened = controller.workspace();
     if (openSessionId && opened && !opened->results.empty()) {

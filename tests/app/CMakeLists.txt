@@ -44,6 +44,12 @@ if(TARGET turmell_gui_app)
     SOURCES SessionWalkTest.cpp
     LIBS Turmell::gui_app Qt6::Test)
 
+  # The Progress view over known visits, and turmell --demo --visits ending on it.
+  turmell_add_test(app_progress_tests XVFB TIMEOUT 600
+    SOURCES ProgressViewTest.cpp
+    LIBS Turmell::gui_app Qt6::Test)
+  target_include_directories(app_progress_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/session)
+
   # Crash resume: a turmell-cli capture killed mid-trial, then the next start offers to resume.
   turmell_add_test(app_crash_resume_tests XVFB TIMEOUT 600
     SOURCES CrashResumeTest.cpp

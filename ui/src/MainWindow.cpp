@@ -16,6 +16,7 @@
 #include "turmell/ui/LiveView.h"
 #include "turmell/ui/NoticeBar.h"
 #include "turmell/ui/PatientPanel.h"
+#include "turmell/ui/ProgressView.h"
 #include "turmell/ui/ReportView.h"
 #include "turmell/ui/ResultsView.h"
 #include "turmell/ui/StatusBanner.h"
@@ -43,10 +44,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_capture = new CaptureView(m_workspace);
   m_results = new ResultsView(m_workspace);
   m_report = new ReportView(m_workspace);
+  m_progress = new ProgressView(m_workspace);
   m_workspace->addTab(m_live, tr("Live"));
   m_workspace->addTab(m_capture, tr("Capture"));
   m_workspace->addTab(m_results, tr("Results"));
   m_workspace->addTab(m_report, tr("Report"));
+  m_workspace->addTab(m_progress, tr("Progress"));
   layout->addWidget(m_banner);
   layout->addWidget(m_notice);
   layout->addWidget(m_workspace, 1);
@@ -141,6 +144,8 @@ void MainWindow::createActions() {
   addAction(Action::ShowCapture, tr("&Capture"), QKeySequence(tr("Ctrl+2")));
   addAction(Action::ShowResults, tr("&Results"), QKeySequence(tr("Ctrl+3")));
   addAction(Action::ShowReport, tr("Re&port"), QKeySequence(tr("Ctrl+4")));
+  addAction(Action::ShowProgress, tr("Pro&gress"), QKeySequence(tr("Ctrl+5")),
+            tr("The patient's results over visits, both sides"));
   addAction(Action::About, tr("&About Turmell"), QKeySequence());
 
   connect(action(Action::NewPatient), &QAction::triggered, this, &MainWindow::newPatientRequested);
@@ -183,6 +188,8 @@ void MainWindow::createActions() {
           [this] { showView(View::Results); });
   connect(action(Action::ShowReport), &QAction::triggered, this,
           [this] { showView(View::Report); });
+  connect(action(Action::ShowProgress), &QAction::triggered, this,
+          [this] { showView(View::Progress); });
   connect(action(Action::About), &QAction::triggered, this, &MainWindow::showAbout);
 }
 
@@ -219,6 +226,7 @@ void MainWindow::createMenus() {
   view->addAction(action(Action::ShowCapture));
   view->addAction(action(Action::ShowResults));
   view->addAction(action(Action::ShowReport));
+  view->addAction(action(Action::ShowProgress));
   view->addSeparator();
   view->addAction(m_dock->toggleViewAction());
 

@@ -20,16 +20,17 @@ class LiveView;
 class CaptureView;
 class ResultsView;
 class ReportView;
+class ProgressView;
 
 // The application's main window: the patients/sessions panel on the side, the session
-// workspace (Live, Capture, Results, Report), the toolbar and menus, and the always-visible
-// banner with patient, side, link and calibration. It shows what the core computes and owns no
-// logic of its own; app/ connects its signals to the core objects.
+// workspace (Live, Capture, Results, Report) and the patient's Progress over visits, the toolbar
+// and menus, and the always-visible banner with patient, side, link and calibration. It shows what
+// the core computes and owns no logic of its own; app/ connects its signals to the core objects.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
-  enum class View { Live = 0, Capture = 1, Results = 2, Report = 3 };
+  enum class View { Live = 0, Capture = 1, Results = 2, Report = 3, Progress = 4 };
   enum class Action {
     NewPatient,
     EditPatient,
@@ -52,6 +53,7 @@ class MainWindow : public QMainWindow {
     ShowCapture,
     ShowResults,
     ShowReport,
+    ShowProgress,
     About
   };
 
@@ -78,6 +80,7 @@ class MainWindow : public QMainWindow {
   CaptureView* captureView() const { return m_capture; }
   ResultsView* resultsView() const { return m_results; }
   ReportView* reportView() const { return m_report; }
+  ProgressView* progressView() const { return m_progress; }
   QTabWidget* workspace() const { return m_workspace; }
 
  signals:
@@ -120,6 +123,7 @@ class MainWindow : public QMainWindow {
   CaptureView* m_capture = nullptr;
   ResultsView* m_results = nullptr;
   ReportView* m_report = nullptr;
+  ProgressView* m_progress = nullptr;
 };
 
 }  // namespace turmell::ui

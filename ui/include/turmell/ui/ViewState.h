@@ -196,6 +196,67 @@ struct ManifoldSurfaceData {
   std::vector<TrialKind> trajectoryKinds;
 };
 
+// One patient's stored results over visits, as the Progress view shows them (docs/gui.md): for
+// each ROM value and axis angle the visits of each side against their date, the changes between
+// visits with their 95 % interval and whether they are beyond measurement error, and left against
+// right on the days both were measured. Degrees; dates UTC.
+struct ProgressPoint {
+  qint64 sessionId = 0;
+  QDateTime date;
+  std::optional<double> value_deg;  // none: withheld or not stored
+  std::optional<double> ci95_deg;
+  // The change since the previous visit of the side is beyond measurement error; none at the
+  // first visit or when that is not known.
+  std::optional<bool> beyondPrevious;
+};
+
+struct ProgressSeries {
+  QString key;  // as ClinicalLine::key
+  bool rangeOfMotion = true;
+  std::optional<double> reference_deg;
+  std::vector<ProgressPoint> right;  // in date order
+  std::vector<ProgressPoint> left;
+};
+
+struct ProgressChange {
+  Side side = Side::Unknown;
+  QString key;
+  QDateTime from;
+  QDateTime to;
+  bool sinceFirst = false;  // else since the previous visit
+  double delta_deg = 0.0;
+  std::optional<double> ci95_deg;
+  bool repeatabilityIncluded = false;
+  std::optional<bool> beyondError;
+};
+
+struct ProgressSymmetry {
+  QDate date;
+  QString key;
+  std::optional<double> left_deg;
+  std::optional<double> right_deg;
+  std::optional<double> difference_deg;  // left − right
+  std::optional<double> differenceCi95_deg;
+  std::optional<double> lsi_percent;  // ROM only, with an involved side
+  std::optional<double> lsiCi95_percent;
+  bool belowThreshold = false;
+};
+
+struct ProgressViewState {
+  qint64 patientId = 0;  // 0: no patient
+  QString patient;       // "Name (identifier)"
+  Side involved = Side::Unknown;
+  int rightVisits = 0;
+  int leftVisits = 0;
+  std::vector<ProgressSeries> series;   // the four ROM values, then the four angles
+  std::vector<ProgressChange> changes;  // right side first, then left, in date order
+  std::vector<ProgressSymmetry> symmetry;
+  double romRepeatability_deg = 0.0;  // the σ added per visit; 0: none
+  bool angleRepeatabilityKnown = false;
+  double lsiThreshold_percent = 90.0;
+  QString error;  // why nothing can be shown (e.g. the records cannot be read); empty: none
+};
+
 // One live sample for the plots: the seven lengths, relative IMU acceleration and its jerk.
 struct LiveSample {
   double time_s = 0.0;
