@@ -376,7 +376,9 @@ void SessionController::refreshProgress() {
     view->setProgress({});
     return;
   }
-  view->setProgress(progressViewState(*m_records, *m_patient));
+  analysis::Repeatability repeatability;
+  repeatability.rom_deg = m_settings.romRepeatability_deg;
+  view->setProgress(progressViewState(*m_records, *m_patient, repeatability));
 }
 
 QVariant SessionController::SessionLabels::data(const QModelIndex& index, int role) const {
@@ -1248,6 +1250,7 @@ void SessionController::editSettings() {
   m_window.banner()->setCalibrationMaxAgeDays(m_settings.calibrationMaxAgeDays);
   m_window.liveView()->plots()->setWindow(m_settings.plotWindow_s);
   m_window.liveView()->plots()->setJerkThreshold(m_settings.jerkThreshold);
+  refreshProgress();  // the repeatability may have changed
   if (m_settings.language != oldLanguage) {
     m_window.notice()->showNotice(tr("The new language is used from the next start."),
                                   ui::NoticeBar::Level::Info);

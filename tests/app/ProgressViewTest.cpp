@@ -238,6 +238,29 @@ TEST_F(ProgressViewTest, AnotherPatientLeavesNothingOfTheFirstOnScreen) {
   EXPECT_FALSE(view()->findChild<QWidget*>(QStringLiteral("exportProgressReport"))->isEnabled());
 }
 
+// The repeatability is the settings' (Settings dialog): without one, the 4° change from January
+// to February is beyond the visits' own 2.8° interval.
+TEST_F(ProgressViewTest, TheRepeatabilityComesFromTheSettings) {
+  ui::AppSettings settings;
+  settings.romRepeatability_deg = 0.0;
+  m_controller.reset();
+  m_controller = std::make_unique<SessionController>(
+      *m_window, settings, storage::DatabaseConfig::sqlite(m_path), device::defaultDeviceProfile());
+  QString message;
+  ASSERT_TRUE(m_controller->openRecords(&message)) << message.toStdString();
+  ASSERT_TRUE(m_controller->openSession(m_known.left3));
+  const ui::ProgressSeries& df = view()->charts()[0]->series();
+  ASSERT_EQ(df.left.size(), 3u);
+  EXPECT_EQ(df.left[1].beyondPrevious, std::optional<bool>(true));
+  const int d12 = findRow(changes(), {QStringLiteral("Dorsiflexion"), shortDate(1), shortDate(2)});
+  ASSERT_GE(d12, 0);
+  EXPECT_EQ(text(changes(), d12, 4), QString::number(changeCi95(1.96, 1.96, 0.0), 'f', 1));
+  EXPECT_EQ(text(changes(), d12, 5), QStringLiteral("yes"));
+  const auto* note = view()->findChild<QLabel*>(QStringLiteral("progressRepeatability"));
+  EXPECT_TRUE(note->text().contains(QStringLiteral("no between-visit repeatability")))
+      << note->text().toStdString();
+}
+
 // turmell --demo --visits N: a demo patient measured over visits of both ankles, ending on the
 // Progress view with the involved side's newest session open.
 TEST(DemoVisits, EndOnTheProgressViewWithTheDemosVisits) {

@@ -43,8 +43,10 @@ TEST(AppSettings, SurviveASaveAndLoad) {
   a.jerkThreshold = 0.35;
   a.trialsPerKind = 4;
   a.databasePath = QStringLiteral("/data/clinic.sqlite");
+  a.romRepeatability_deg = 1.9;
   a.save(settings);
   const AppSettings b = AppSettings::load(settings);
+  EXPECT_DOUBLE_EQ(b.romRepeatability_deg, 1.9);
   EXPECT_EQ(b.language, QStringLiteral("es"));
   EXPECT_DOUBLE_EQ(b.jerkThreshold, 0.35);
   EXPECT_EQ(b.trialsPerKind, 4);
@@ -56,9 +58,13 @@ TEST(AppSettings, RejectUnknownLanguagesAndWildCounts) {
   QSettings settings(dir.filePath(QStringLiteral("t.ini")), QSettings::IniFormat);
   settings.setValue(QStringLiteral("ui/language"), QStringLiteral("klingon"));
   settings.setValue(QStringLiteral("capture/trialsPerKind"), 1000);
+  settings.setValue(QStringLiteral("clinical/romRepeatabilityDeg"), -3.0);
   const AppSettings a = AppSettings::load(settings);
   EXPECT_EQ(a.language, QStringLiteral("en"));
   EXPECT_EQ(a.trialsPerKind, 10);
+  EXPECT_DOUBLE_EQ(a.romRepeatability_deg, 0.0);
+  // Unset: the borrowed default (docs/clinical.md).
+  EXPECT_DOUBLE_EQ(AppSettings{}.romRepeatability_deg, 2.8);
 }
 
 TEST(Translations, SpanishIsEmbeddedAndComplete) {

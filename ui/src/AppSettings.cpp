@@ -23,6 +23,9 @@ AppSettings AppSettings::load(QSettings& s) {
   a.lastBaud = s.value(QStringLiteral("device/lastBaud"), a.lastBaud).toInt();
   a.plotWindow_s =
       std::clamp(s.value(QStringLiteral("ui/plotWindowS"), a.plotWindow_s).toDouble(), 2.0, 120.0);
+  a.romRepeatability_deg = std::clamp(
+      s.value(QStringLiteral("clinical/romRepeatabilityDeg"), a.romRepeatability_deg).toDouble(),
+      0.0, 20.0);
   return a;
 }
 
@@ -38,6 +41,7 @@ void AppSettings::save(QSettings& s) const {
   s.setValue(QStringLiteral("device/lastPort"), lastPort);
   s.setValue(QStringLiteral("device/lastBaud"), lastBaud);
   s.setValue(QStringLiteral("ui/plotWindowS"), plotWindow_s);
+  s.setValue(QStringLiteral("clinical/romRepeatabilityDeg"), romRepeatability_deg);
   s.sync();
 }
 

@@ -84,6 +84,19 @@ SettingsDialog::SettingsDialog(const AppSettings& s, QWidget* parent) : QDialog(
   m_window->setValue(s.plotWindow_s);
   form->addRow(tr("Live plot &window:"), m_window);
 
+  m_repeatability = new QDoubleSpinBox(this);
+  m_repeatability->setObjectName(QStringLiteral("romRepeatability"));
+  m_repeatability->setRange(0.0, 20.0);
+  m_repeatability->setDecimals(1);
+  m_repeatability->setSingleStep(0.1);
+  m_repeatability->setSuffix(tr("°"));
+  m_repeatability->setValue(s.romRepeatability_deg);
+  m_repeatability->setToolTip(
+      tr("σ per visit added to a ROM change before it is called beyond measurement error (0: "
+         "none). The default 2.8° is borrowed from goniometry (Konor et al. 2012) until the "
+         "Turmell-Meter has a test-retest study of its own."));
+  form->addRow(tr("Between-visit &repeatability of ROM:"), m_repeatability);
+
   m_profile = new QLineEdit(s.deviceProfilePath, this);
   m_profile->setPlaceholderText(tr("built-in prototype"));
   form->addRow(tr("Device &profile:"), withBrowse(m_profile, this, tr("Device profile"), false));
@@ -109,6 +122,7 @@ AppSettings SettingsDialog::settings() const {
   s.trialsPerKind = m_trials->value();
   s.calibrationMaxAgeDays = m_maxAge->value();
   s.plotWindow_s = m_window->value();
+  s.romRepeatability_deg = m_repeatability->value();
   s.deviceProfilePath = m_profile->text().trimmed();
   s.databasePath = m_database->text().trimmed();
   return s;

@@ -3,6 +3,8 @@
 #include <QSettings>
 #include <QString>
 
+#include "turmell/analysis/ClinicalComparison.h"
+
 namespace turmell::ui {
 
 // The persistent settings of the desktop application (QSettings, the platform's native store).
@@ -18,6 +20,11 @@ struct AppSettings {
   QString lastPort;
   int lastBaud = 500000;
   double plotWindow_s = 10.0;
+  // The between-visit repeatability σ of a ROM value that the Progress view adds before it calls
+  // a change beyond measurement error (0: none). The default is borrowed from goniometry
+  // (analysis::kDefaultRomRepeatability_deg, docs/clinical.md) until the device has its own
+  // test-retest study.
+  double romRepeatability_deg = analysis::kDefaultRomRepeatability_deg;
 
   static AppSettings load(QSettings& settings);
   void save(QSettings& settings) const;

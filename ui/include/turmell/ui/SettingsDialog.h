@@ -30,6 +30,7 @@ class SettingsDialog : public QDialog {
   QSpinBox* m_neutral = nullptr;
   QSpinBox* m_maxAge = nullptr;
   QDoubleSpinBox* m_window = nullptr;
+  QDoubleSpinBox* m_repeatability = nullptr;
   QLineEdit* m_profile = nullptr;
   QLineEdit* m_database = nullptr;
 };
