@@ -12,10 +12,19 @@ target_sources(turmell_report PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/report/ReportDocument.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/report/ReportExport.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/report/ReportLanguage.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/report/ProgressReport.h
+  AuditedExport.h
+  ChartStyle.h
+  ClinicalCharts.cpp
+  ClinicalPage.cpp
+  ClinicalPage.h
+  ProgressReport.cpp
   ReportCharts.cpp
   ReportData.cpp
   ReportDocument.cpp
   ReportExport.cpp
+  ReportHtml.cpp
+  ReportHtml.h
   ReportLanguage.cpp
   ReportLog.cpp
   ReportLog.h)

@@ -1,5 +1,6 @@
 #include "turmell/report/ReportData.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -62,6 +63,27 @@ void solveAngles(const analysis::TwoAxisModel& model, TrialReport& t) {
     ++n;
   }
   if (n > 0) t.modelResidual_mm = std::sqrt(sum2 / n);
+}
+
+// This side's visits up to and including `session`, with the changes and symmetry days of those
+// visits only (see ReportData::progress).
+std::optional<session::PatientProgress> progressUpTo(storage::ClinicalRecords& records,
+                                                     const storage::Session& session) {
+  session::ProgressOptions options;
+  options.side = session.side;
+  session::PatientProgress p = session::patientProgress(records, session.patientId, options);
+  if (!p.ok()) return std::nullopt;
+  const auto it =
+      std::find_if(p.visits.begin(), p.visits.end(),
+                   [&](const session::ProgressVisit& v) { return v.sessionId == session.id; });
+  if (it == p.visits.end() || it == p.visits.begin()) return std::nullopt;
+  p.visits.erase(it + 1, p.visits.end());
+  std::vector<analysis::ClinicalSummary> summaries;
+  for (const session::ProgressVisit& v : p.visits) summaries.push_back(v.clinical);
+  p.changes = analysis::changesOverVisits(summaries, options.repeatability);
+  const QDate day = session.startedAt.toUTC().date();
+  std::erase_if(p.symmetry, [&](const session::SymmetryVisit& s) { return s.date > day; });
+  return p;
 }
 
 }  // namespace
@@ -184,14 +206,23 @@ std::optional<ReportData> loadReportData(storage::ClinicalRecords& records, qint
     for (TrialReport& t : d.trials) t.theta_deg.assign(t.poses.size(), Eigen::Vector2d(kNaN, kNaN));
   }
 
-  // The other side: the newest result among the patient's sessions of the other ankle.
+  // The other side: the latest session of the other ankle that started on or before this
+  // session's day (the same visit, or the last before it), else the newest result.
+  const QDate day = session->startedAt.toUTC().date();
+  std::optional<OtherSide> before;
   for (const storage::Session& s : records.sessionsOfPatient(patient->id)) {
     if (s.side == session->side || s.id == session->id) continue;
     const std::optional<storage::Result> r = newest(records.resultsOfSession(s.id));
     if (!r) continue;
     if (!d.otherSide || r->computedAt > d.otherSide->result.computedAt)
       d.otherSide = OtherSide{s, *r};
+    if (s.startedAt.toUTC().date() <= day &&
+        (!before || s.startedAt > before->session.startedAt ||
+         (s.startedAt == before->session.startedAt && s.id > before->session.id)))
+      before = OtherSide{s, *r};
   }
+  if (before) d.otherSide = before;
+  if (d.result) d.progress = progressUpTo(records, *session);
   return d;
 }
 

@@ -7,65 +7,16 @@
 #include <QUrl>
 #include <cmath>
 
+#include "ClinicalPage.h"
+#include "ReportHtml.h"
 #include "turmell/report/ReportCharts.h"
 
 namespace turmell::report {
 namespace {
 
-// Colours and sizes of the document (Qt's rich-text subset of CSS).
-const char* kAccent = "#1f4e79";
-const char* kLabel = "#55606a";
+using namespace html;
+
 constexpr double kFigureAspect = 0.7;  // height / width of the two pictures
-
-QString esc(const QString& s) { return s.toHtmlEscaped(); }
-
-QString heading(const QString& text) {
-  return QStringLiteral(
-             "<h2 style=\"font-size: 11pt; color: %2; margin-top: 14px; margin-bottom: 5px;\">"
-             "%1</h2>")
-      .arg(esc(text), QLatin1String(kAccent));
-}
-
-// A table with thin rules between rows; `header` cells in the first row.
-QString tableStart(const QStringList& header, const QString& widths = {}) {
-  QString h = QStringLiteral(
-      "<table width=\"100%\" cellspacing=\"0\" cellpadding=\"3\" style=\"border-collapse: "
-      "collapse; border-color: #c8d3dd; border-style: solid; border-width: 0.5px;\">");
-  if (!header.isEmpty()) {
-    h += QStringLiteral("<thead><tr style=\"background-color: #e8eef4;\">");
-    const QStringList w = widths.split(QLatin1Char(','), Qt::SkipEmptyParts);
-    for (int i = 0; i < header.size(); ++i)
-      h += QStringLiteral("<th align=\"left\"%2 style=\"font-size: 8pt; color: %3;\">%1</th>")
-               .arg(esc(header[i]),
-                    i < w.size() ? QStringLiteral(" width=\"%1%\"").arg(w[i]) : QString(),
-                    QLatin1String(kAccent));
-    h += QStringLiteral("</tr></thead>");
-  }
-  return h;
-}
-
-QString row(const QStringList& cells, bool firstIsLabel = true) {
-  QString h = QStringLiteral("<tr>");
-  for (int i = 0; i < cells.size(); ++i) {
-    if (i == 0 && firstIsLabel)
-      h += QStringLiteral("<td style=\"color: %2;\">%1</td>").arg(cells[i], QLatin1String(kLabel));
-    else
-      h += QStringLiteral("<td>%1</td>").arg(cells[i]);
-  }
-  return h + QStringLiteral("</tr>");
-}
-
-QString deg(const ReportText& t, std::optional<double> v, int decimals = 1) {
-  return v && std::isfinite(*v) ? t.number(*v, decimals) + QStringLiteral("°")
-                                : QStringLiteral("—");
-}
-
-QString mm(const ReportText& t, std::optional<double> v, int decimals = 1) {
-  return v && std::isfinite(*v) ? t.number(*v, decimals) + QStringLiteral(" mm")
-                                : QStringLiteral("—");
-}
-
-QString pm(const QString& s) { return s == QLatin1String("—") ? s : QStringLiteral("± ") + s; }
 
 QString sexName(const ReportText& t, storage::Sex s) {
   switch (s) {
@@ -79,11 +30,6 @@ QString sexName(const ReportText& t, storage::Sex s) {
       break;
   }
   return t(QT_TRANSLATE_NOOP("Report", "not recorded"));
-}
-
-QString sideName(const ReportText& t, storage::Side s) {
-  return s == storage::Side::Left ? t(QT_TRANSLATE_NOOP("Report", "left ankle"))
-                                  : t(QT_TRANSLATE_NOOP("Report", "right ankle"));
 }
 
 QString kindName(const ReportText& t, storage::TrialKind k) {
@@ -194,55 +140,11 @@ QString axesSection(const ReportText& t, const storage::Result& r) {
   return h;
 }
 
-QString romSection(const ReportText& t, const ReportData& d) {
-  const storage::Result& r = *d.result;
-  const RomReference ref = romReference();
-  QString h = heading(t(QT_TRANSLATE_NOOP("Report", "Range of motion")));
-  QStringList header{t(QT_TRANSLATE_NOOP("Report", "Movement")),
-                     t(QT_TRANSLATE_NOOP("Report", "Measured")),
-                     t(QT_TRANSLATE_NOOP("Report", "95 % confidence")),
-                     t(QT_TRANSLATE_NOOP("Report", "Reference (AAOS)¹")),
-                     t(QT_TRANSLATE_NOOP("Report", "Of reference"))};
-  h += tableStart(header, QStringLiteral("28,16,18,20,18"));
-  auto line = [&](const char* name, std::optional<double> v, std::optional<double> ci,
-                  double reference) {
-    const QString percent =
-        v ? t.number(100.0 * *v / reference, 0) + QStringLiteral(" %") : QStringLiteral("—");
-    h += row({t(name), QStringLiteral("<b>%1</b>").arg(deg(t, v)), pm(deg(t, ci)),
-              deg(t, reference, 0), percent});
-  };
-  line(QT_TRANSLATE_NOOP("Report", "Dorsiflexion"), r.dorsiflexion_deg, r.dorsiflexionCi95_deg,
-       ref.dorsiflexion_deg);
-  line(QT_TRANSLATE_NOOP("Report", "Plantarflexion"), r.plantarflexion_deg,
-       r.plantarflexionCi95_deg, ref.plantarflexion_deg);
-  line(QT_TRANSLATE_NOOP("Report", "Inversion"), r.inversion_deg, r.inversionCi95_deg,
-       ref.inversion_deg);
-  line(QT_TRANSLATE_NOOP("Report", "Eversion"), r.eversion_deg, r.eversionCi95_deg,
-       ref.eversion_deg);
-  h += QStringLiteral("</table>");
-  h += QStringLiteral("<p style=\"font-size: 7.5pt; color: %2; margin-top: 3px;\">%1</p>")
-           .arg(t(QT_TRANSLATE_NOOP(
-                    "Report",
-                    "Dorsiflexion and plantarflexion are the extremes of the rotation θ1 about "
-                    "the TC axis, inversion and eversion those of θ2 about the ST axis, from the "
-                    "neutral pose of the session. ¹ Normal values of the American Academy of "
-                    "Orthopaedic Surgeons (Joint Motion: Method of Measuring and Recording, "
-                    "AAOS, 1965), as given in C. C. Norkin and D. J. White, Measurement of Joint "
-                    "Motion: A Guide to Goniometry (F. A. Davis). The AAOS inversion and "
-                    "eversion values are those of the whole foot (subtalar and midtarsal "
-                    "joints); compare them with the subtalar rotation measured here with "
-                    "care.")),
-                QLatin1String(kLabel));
-  return h;
-}
-
 QString figuresSection(const ReportText& t) {
   const double w = (kBodyWidth_px - 16) / 2;
   const double hgt = w * kFigureAspect;
-  // The pictures open the second page with their captions: the numbers stay together on the
-  // first page and a figure is never parted from its caption.
-  QString h = QStringLiteral("<p style=\"page-break-before: always; margin: 0;\"></p>") +
-              heading(t(QT_TRANSLATE_NOOP("Report", "Movement chart and device view")));
+  // A figure is never parted from its caption.
+  QString h = heading(t(QT_TRANSLATE_NOOP("Report", "Movement chart and device view")));
   h += QStringLiteral(
            "<table width=\"100%\" cellspacing=\"0\" cellpadding=\"2\"><tr>"
            "<td width=\"50%\" align=\"center\"><img src=\"%1\" width=\"%3\" height=\"%4\"></td>"
@@ -269,7 +171,7 @@ QString figuresSection(const ReportText& t) {
 QString comparisonSection(const ReportText& t, const ReportData& d) {
   const storage::Result& r = *d.result;
   const OtherSide& o = *d.otherSide;
-  QString h = heading(t(QT_TRANSLATE_NOOP("Report", "Left and right")));
+  QString h = heading(t(QT_TRANSLATE_NOOP("Report", "Left and right, stored values")));
   const QString thisSide = sideName(t, d.session.side);
   const QString otherSide =
       sideName(t, o.session.side) + QStringLiteral(" (%1 %2, %3)")
@@ -294,6 +196,10 @@ QString comparisonSection(const ReportText& t, const ReportData& d) {
   dir(QT_TRANSLATE_NOOP("Report", "TC direction"), r.tc.direction, o.result.tc.direction);
   dir(QT_TRANSLATE_NOOP("Report", "ST direction"), r.st.direction, o.result.st.direction);
   h += QStringLiteral("</table>");
+  h += note(t(QT_TRANSLATE_NOOP(
+      "Report",
+      "Both fits' stored numbers, not mirrored: device base frame, the range of motion in the "
+      "senses of the fitted axes. Page 1 compares the sides in the clinical convention.")));
   return h;
 }
 
@@ -449,39 +355,12 @@ ReportContent buildReport(const ReportData& d, const ReportOptions& options) {
 
   QString h = QStringLiteral("<html><body style=\"font-size: 8.5pt; color: #222b33;\">");
 
-  // Header: logo, clinic, title; date on the right.
-  h += QStringLiteral(
-      "<table width=\"100%\" cellspacing=\"0\" cellpadding=\"0\" style=\"border-collapse: "
-      "collapse;\"><tr>");
-  if (!options.logo.isNull()) {
-    const double height = 46.0;
-    const double width = height * options.logo.width() / std::max(1, options.logo.height());
-    h += QStringLiteral(
-             "<td width=\"%2\" valign=\"middle\"><img src=\"%1\" width=\"%2\" height=\"%3\"></td>"
-             "<td width=\"10\"></td>")
-             .arg(QLatin1String(kLogoUrl))
-             .arg(static_cast<int>(width))
-             .arg(static_cast<int>(height));
-  }
-  h += QStringLiteral("<td valign=\"middle\">");
-  if (!options.clinicName.isEmpty())
-    h += QStringLiteral("<p style=\"font-size: 10pt; color: %2; margin: 0;\"><b>%1</b></p>")
-             .arg(esc(options.clinicName), QLatin1String(kLabel));
-  h += QStringLiteral("<p style=\"font-size: 16pt; color: %2; margin: 0;\"><b>%1</b></p>")
-           .arg(esc(t(QT_TRANSLATE_NOOP("Report", "Ankle axis report"))), QLatin1String(kAccent));
-  h += QStringLiteral("<p style=\"font-size: 8pt; color: %2; margin: 0;\">%1</p></td>")
-           .arg(esc(t(QT_TRANSLATE_NOOP(
-                    "Report", "Talocrural and subtalar axes measured with the Turmell-Meter"))),
-                QLatin1String(kLabel));
-  h += QStringLiteral(
-           "<td align=\"right\" valign=\"middle\" style=\"font-size: 8pt; color: %3;\">%1<br>"
-           "<b style=\"font-size: 10pt; color: #222b33;\">%2</b></td></tr></table>")
-           .arg(esc(t(QT_TRANSLATE_NOOP("Report", "Session date"))),
-                t.date(d.session.startedAt.toLocalTime().date()), QLatin1String(kLabel));
-  h += QStringLiteral(
-           "<table width=\"100%\" cellspacing=\"0\" cellpadding=\"0\"><tr><td "
-           "style=\"background-color: %1; font-size: 2pt;\">&nbsp;</td></tr></table>")
-           .arg(QLatin1String(kAccent));
+  h +=
+      documentHeader(options, t(QT_TRANSLATE_NOOP("Report", "Ankle axis report")),
+                     t(QT_TRANSLATE_NOOP(
+                         "Report", "Talocrural and subtalar axes measured with the Turmell-Meter")),
+                     t(QT_TRANSLATE_NOOP("Report", "Session date")),
+                     t.date(d.session.startedAt.toLocalTime().date()));
 
   // Patient and session.
   h += heading(t(QT_TRANSLATE_NOOP("Report", "Patient and session")));
@@ -507,8 +386,8 @@ ReportContent buildReport(const ReportData& d, const ReportOptions& options) {
   h += tableStart({}, {});
   auto pair = [&](const char* l1, const QString& v1, const char* l2, const QString& v2) {
     h += QStringLiteral(
-             "<tr><td width=\"17%\" style=\"color: %5;\">%1</td><td width=\"33%\">%2</td>"
-             "<td width=\"17%\" style=\"color: %5;\">%3</td><td width=\"33%\">%4</td></tr>")
+             "<tr><td width=\"15%\" style=\"color: %5;\">%1</td><td width=\"33%\">%2</td>"
+             "<td width=\"14%\" style=\"color: %5;\">%3</td><td width=\"38%\">%4</td></tr>")
              .arg(t(l1), v1, t(l2), v2, QLatin1String(kLabel));
   };
   pair(QT_TRANSLATE_NOOP("Report", "Patient"), QStringLiteral("<b>%1</b>").arg(value(p.name)),
@@ -517,12 +396,6 @@ ReportContent buildReport(const ReportData& d, const ReportOptions& options) {
   pair(QT_TRANSLATE_NOOP("Report", "Record number"), value(p.identifier),
        QT_TRANSLATE_NOOP("Report", "Side"),
        QStringLiteral("<b>%1</b>").arg(sideName(t, d.session.side)));
-  pair(QT_TRANSLATE_NOOP("Report", "Date of birth"), t.date(p.birthDate),
-       QT_TRANSLATE_NOOP("Report", "Examiner"), value(d.examiner));
-  pair(QT_TRANSLATE_NOOP("Report", "Sex"), sexName(t, p.sex), QT_TRANSLATE_NOOP("Report", "Device"),
-       value(d.deviceSerial));
-  pair(QT_TRANSLATE_NOOP("Report", "Height, weight"), body,
-       QT_TRANSLATE_NOOP("Report", "Calibration"), calibration);
   // The malleoli registration: without it the axes have no anatomical start and the report
   // says so (issue 15: capture without a registration is confirmed by the examiner).
   const QString registration =
@@ -531,8 +404,12 @@ ReportContent buildReport(const ReportData& d, const ReportOptions& options) {
                      : t(QT_TRANSLATE_NOOP("Report", "none — captured without a registration"));
   const QString involved = p.involvedSide ? sideName(t, *p.involvedSide)
                                           : t(QT_TRANSLATE_NOOP("Report", "not recorded"));
-  pair(QT_TRANSLATE_NOOP("Report", "Involved side"), involved,
-       QT_TRANSLATE_NOOP("Report", "Registration"), registration);
+  pair(QT_TRANSLATE_NOOP("Report", "Date of birth"), t.date(p.birthDate),
+       QT_TRANSLATE_NOOP("Report", "Involved side"), involved);
+  pair(QT_TRANSLATE_NOOP("Report", "Sex"), sexName(t, p.sex),
+       QT_TRANSLATE_NOOP("Report", "Examiner"), value(d.examiner));
+  pair(QT_TRANSLATE_NOOP("Report", "Height, weight"), body, QT_TRANSLATE_NOOP("Report", "Device"),
+       value(d.deviceSerial));
   if (!p.diagnosis.isEmpty())
     h += QStringLiteral(
              "<tr><td width=\"17%\" style=\"color: %3;\">%1</td><td colspan=\"3\">%2</td></tr>")
@@ -540,14 +417,38 @@ ReportContent buildReport(const ReportData& d, const ReportOptions& options) {
                   QLatin1String(kLabel));
   h += QStringLiteral("</table>");
 
+  // Page 1: the clinical summary (and the progress when earlier visits exist); then the
+  // technical pages.
   if (!d.result) {
-    h += heading(t(QT_TRANSLATE_NOOP("Report", "Joint axes")));
+    h += heading(t(QT_TRANSLATE_NOOP("Report", "Clinical summary")));
     h += QStringLiteral("<p><b>%1</b></p>")
              .arg(t(QT_TRANSLATE_NOOP("Report",
                                       "No stored result: the session has not been analysed.")));
   } else {
+    h += clinicalSummarySection(t, d);
+    if (d.progress) h += progressSection(t, *d.progress, d.progress->visits.size() - 1);
+    h += clinicalReferences(t, d.otherSide.has_value());
+  }
+  h += pageBreak();
+  h += QStringLiteral("<p style=\"font-size: 14pt; color: %2; margin: 0;\"><b>%1</b></p>")
+           .arg(esc(t(QT_TRANSLATE_NOOP("Report", "Technical details"))), QLatin1String(kAccent));
+  h += tableStart({}, {});
+  pair(QT_TRANSLATE_NOOP("Report", "Calibration"), calibration,
+       QT_TRANSLATE_NOOP("Report", "Registration"), registration);
+  h += QStringLiteral("</table>");
+  if (d.result) {
     h += axesSection(t, *d.result);
-    h += romSection(t, d);
+    h += note(t(QT_TRANSLATE_NOOP(
+        "Report",
+        "Dorsiflexion and plantarflexion are the extremes of the rotation θ1 about "
+        "the TC axis, inversion and eversion those of θ2 about the ST axis, from the "
+        "neutral pose of the session. ¹ Normal values of the American Academy of "
+        "Orthopaedic Surgeons (Joint Motion: Method of Measuring and Recording, "
+        "AAOS, 1965), as given in C. C. Norkin and D. J. White, Measurement of Joint "
+        "Motion: A Guide to Goniometry (F. A. Davis). The AAOS inversion and "
+        "eversion values are those of the whole foot (subtalar and midtarsal "
+        "joints); compare them with the subtalar rotation measured here with "
+        "care.")));
   }
   h += figuresSection(t);
   if (d.result && d.otherSide) h += comparisonSection(t, d);
@@ -562,6 +463,10 @@ ReportContent buildReport(const ReportData& d, const ReportOptions& options) {
                    static_cast<int>(3 * (kBodyWidth_px - 16) / 2 * kFigureAspect));
   c.manifold = renderManifoldChart(d, t, size);
   c.snapshot = options.snapshot.isNull() ? renderSnapshot(d, t, size) : options.snapshot;
+  if (d.result) c.clinical = renderClinicalChart(clinicalSummaryOf(d), t, clinicalChartSize());
+  if (d.progress)
+    c.progressRom = renderProgressChart(
+        *d.progress, std::span(analysis::kClinicalQuantities).first<4>(), t, progressChartSize());
   return c;
 }
 
@@ -574,10 +479,13 @@ QTextDocument* makeDocument(const ReportContent& content, QObject* parent) {
   doc->setMetaInformation(QTextDocument::DocumentTitle, content.title);
   if (!content.logo.isNull())
     doc->addResource(QTextDocument::ImageResource, QUrl(QLatin1String(kLogoUrl)), content.logo);
-  doc->addResource(QTextDocument::ImageResource, QUrl(QLatin1String(kManifoldUrl)),
-                   content.manifold);
-  doc->addResource(QTextDocument::ImageResource, QUrl(QLatin1String(kSnapshotUrl)),
-                   content.snapshot);
+  for (const auto& [url, image] :
+       {std::pair{kManifoldUrl, &content.manifold}, std::pair{kSnapshotUrl, &content.snapshot},
+        std::pair{kClinicalUrl, &content.clinical},
+        std::pair{kProgressRomUrl, &content.progressRom},
+        std::pair{kProgressAnglesUrl, &content.progressAngles}})
+    if (!image->isNull())
+      doc->addResource(QTextDocument::ImageResource, QUrl(QLatin1String(url)), *image);
   doc->setHtml(content.html);
   // Any letter spacing turns ligatures off: "fi" stays two letters, so the PDF's text is
   // searchable and copyable as written ("identifiable", not "identi\ufb01able").

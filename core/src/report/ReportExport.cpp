@@ -14,6 +14,7 @@
 #include <cmath>
 #include <memory>
 
+#include "AuditedExport.h"
 #include "ReportLog.h"
 #include "turmell/Version.h"
 #include "turmell/io/Csv.h"
@@ -38,6 +39,15 @@ QString iso(const QDateTime& t) {
 void appendRow(QByteArray& out, const QStringList& cells) { out += io::csvRecord(cells, "\r\n"); }
 
 // ---- PDF ----------------------------------------------------------------------------------
+
+bool appendEvent(QSqlDatabase& db, const storage::AuditEvent& event, QString* error) {
+  QString why;
+  if (!storage::appendAuditEvent(db, event, &why)) {
+    if (error) *error = QStringLiteral("cannot record the export in the audit log: %1").arg(why);
+    return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -95,13 +105,26 @@ int paintReport(const ReportContent& content, QPagedPaintDevice& writer) {
   return pages;
 }
 
-namespace {
-
 QString sha256(const QByteArray& bytes) {
   return QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
 }
 
-}  // namespace
+std::optional<QString> writeAudited(storage::Database& db, const storage::AuditEvent& event,
+                                    const QString& path, const QByteArray& bytes) {
+  QString error;
+  const bool ok = db.write(
+      [&](QSqlDatabase& c, QString* e) {
+        if (!appendEvent(c, event, e)) return false;
+        if (auto problem = saveFile(path, bytes)) {
+          *e = *problem;
+          return false;
+        }
+        return true;
+      },
+      &error);
+  if (!ok) return error;
+  return std::nullopt;
+}
 
 QString formatName(ExportFormat format) {
   switch (format) {
@@ -282,9 +305,9 @@ std::optional<QString> saveFile(const QString& path, const QByteArray& bytes) {
 
 namespace {
 
-bool insertExportEntry(QSqlDatabase& db, const QString& who, const ReportData& data,
-                       ExportFormat format, Language language, const QString& path,
-                       const QByteArray& bytes, int pages, QString* error) {
+storage::AuditEvent exportEvent(const QString& who, const ReportData& data, ExportFormat format,
+                                Language language, const QString& path, const QByteArray& bytes,
+                                int pages) {
   QJsonObject v{{QStringLiteral("event"), QStringLiteral("report exported")},
                 {QStringLiteral("format"), formatName(format)},
                 {QStringLiteral("language"), languageCode(language)},
@@ -294,14 +317,7 @@ bool insertExportEntry(QSqlDatabase& db, const QString& who, const ReportData& d
                 {QStringLiteral("software_version"), QLatin1String(kVersion)}};
   if (data.result) v.insert(QStringLiteral("result_id"), data.result->id);
   if (format == ExportFormat::Pdf) v.insert(QStringLiteral("pages"), pages);
-  const storage::AuditEvent event{who, QStringLiteral("sessions"), data.session.id,
-                                  QStringLiteral("EXPORT"), v};
-  QString why;
-  if (!storage::appendAuditEvent(db, event, &why)) {
-    if (error) *error = QStringLiteral("cannot record the export in the audit log: %1").arg(why);
-    return false;
-  }
-  return true;
+  return {who, QStringLiteral("sessions"), data.session.id, QStringLiteral("EXPORT"), v};
 }
 
 }  // namespace
@@ -313,7 +329,7 @@ std::optional<QString> recordExport(storage::Database& db, const ReportData& dat
   const QString who = db.actor();
   if (!db.write(
           [&](QSqlDatabase& c, QString* e) {
-            return insertExportEntry(c, who, data, format, language, path, bytes, pages, e);
+            return appendEvent(c, exportEvent(who, data, format, language, path, bytes, pages), e);
           },
           &error))
     return error;
@@ -341,22 +357,11 @@ ExportOutcome exportReport(storage::Database& db, const ReportData& data,
   }
   out.bytes = bytes.size();
   out.sha256 = sha256(bytes);
-  QString error;
-  const QString who = db.actor();
-  const bool ok = db.write(
-      [&](QSqlDatabase& c, QString* e) {
-        if (!insertExportEntry(c, who, data, format, options.language, path, bytes, out.pages, e))
-          return false;
-        if (auto problem = saveFile(path, bytes)) {
-          *e = *problem;
-          return false;
-        }
-        return true;
-      },
-      &error);
-  if (!ok) {
-    out.message = error;
-    qCWarning(lcReport) << error;
+  if (auto error = writeAudited(
+          db, exportEvent(db.actor(), data, format, options.language, path, bytes, out.pages), path,
+          bytes)) {
+    out.message = *error;
+    qCWarning(lcReport) << *error;
     return out;
   }
   qCInfo(lcReport) << "report exported:" << formatName(format) << path;

@@ -9,6 +9,7 @@
 #include "turmell/analysis/TrialQuality.h"
 #include "turmell/analysis/TwoAxisModel.h"
 #include "turmell/device/DeviceProfile.h"
+#include "turmell/session/PatientProgress.h"
 #include "turmell/storage/ClinicalRecords.h"
 #include "turmell/storage/Records.h"
 
@@ -31,7 +32,8 @@ struct TrialReport {
   bool usedInFit = false;          // complete trials are the fit's input
 };
 
-// The other ankle's newest analysed session of the same patient.
+// The other ankle's analysed session of the same patient: the newest one that started on or
+// before this session's day (UTC), else the newest one.
 struct OtherSide {
   storage::Session session;
   storage::Result result;
@@ -49,6 +51,10 @@ struct ReportData {
   std::optional<storage::Result> result;  // the session's newest stored result
   std::vector<TrialReport> trials;        // in start order
   std::optional<OtherSide> otherSide;
+  // This side's visits up to and including this session (later visits left out), their changes
+  // (default repeatability) and the symmetry days up to this session's day; only when the side
+  // has at least two such visits and this session has a stored result.
+  std::optional<session::PatientProgress> progress;
   // The two-axis model of the stored result: its TC and ST axes with the mean pose of the
   // session's neutral trials as the neutral platform (the fitted neutral platform is not
   // stored). No value without a result or without neutral poses.

@@ -11,11 +11,15 @@ class QObject;
 class QTextDocument;
 QT_END_NAMESPACE
 
-// The session report as one rich-text document, used by both the PDF and the GUI preview:
-// clinic header, patient and session, axes, range of motion with reference values, the manifold
-// chart and a 3D snapshot, the left/right comparison, per-trial quality, notes, method and
-// software. Numbers to the precision the report promises: directions to three decimals, points
-// and Plücker moments to 0.1 mm, angles to 0.1°.
+// The session report as one rich-text document, used by both the PDF and the GUI preview. Page 1
+// is the clinical summary: clinic header, patient and session, the range of motion in the
+// clinical sense and the four axis angles with their 95 % intervals against reference values,
+// left against right (difference, limb symmetry index) and, when earlier visits of the side
+// exist, the progress chart and the changes since the previous and the first visit. The
+// technical pages follow: device-frame axes and Plücker coordinates, the manifold chart and a 3D
+// snapshot, the stored left/right values, per-trial quality, notes, method and software. Numbers to
+// the precision the report promises: directions to three decimals, points and Plücker moments to
+// 0.1 mm, angles to 0.1°.
 namespace turmell::report {
 
 struct ReportOptions {
@@ -29,6 +33,9 @@ struct ReportOptions {
 inline constexpr const char* kLogoUrl = "report:logo";
 inline constexpr const char* kManifoldUrl = "report:manifold";
 inline constexpr const char* kSnapshotUrl = "report:snapshot";
+inline constexpr const char* kClinicalUrl = "report:clinical";
+inline constexpr const char* kProgressRomUrl = "report:progress-rom";
+inline constexpr const char* kProgressAnglesUrl = "report:progress-angles";
 
 struct ReportContent {
   Language language = Language::English;
@@ -38,9 +45,12 @@ struct ReportContent {
   // Printed in the top margin of every page when not empty (the simulated device's reports:
   // every page says it is not a patient measurement).
   QString pageMark;
-  QImage logo;  // may be null
-  QImage manifold;
+  QImage logo;      // may be null
+  QImage manifold;  // the session report's technical page
   QImage snapshot;
+  QImage clinical;        // the session report's page 1: ROM bars and axis angles (null: none)
+  QImage progressRom;     // ROM over visits (null: no progress shown)
+  QImage progressAngles;  // axis angles over visits (the progress report's)
 };
 
 // The reference values the ROM table shows (degrees) and their source, as cited in the report.
