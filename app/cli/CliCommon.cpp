@@ -201,4 +201,20 @@ QJsonArray toJson(const Eigen::Matrix<double, 6, 1>& v) {
   return a;
 }
 
+std::optional<storage::Patient> findPatient(storage::ClinicalRecords& records, const QString& who,
+                                            QString* error) {
+  std::optional<storage::Patient> found = records.patientByIdentifier(who);
+  if (!found) {
+    bool isId = false;
+    const qint64 id = who.toLongLong(&isId);
+    if (isId && id > 0) found = records.patient(id);
+  }
+  if (!found && error)
+    *error =
+        records.lastReadError().isEmpty()
+            ? QStringLiteral("no patient \"%1\" (neither an identifier nor a record id)").arg(who)
+            : records.lastReadError();
+  return found;
+}
+
 }  // namespace turmell::cli

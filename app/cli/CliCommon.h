@@ -10,6 +10,7 @@
 
 #include "turmell/device/DeviceProfile.h"
 #include "turmell/kinematics/Anthropometry.h"
+#include "turmell/storage/ClinicalRecords.h"
 #include "turmell/storage/DatabaseConfig.h"
 
 // Shared plumbing of the turmell-cli subcommands: strict parsing of numbers, one-line errors on
@@ -91,5 +92,10 @@ std::optional<int> sessionOption(const QCommandLineParser& parser, const QComman
 
 QJsonArray toJson(const Eigen::Vector3d& v);
 QJsonArray toJson(const Eigen::Matrix<double, 6, 1>& v);
+
+// The patient a "--patient ID" option names: the clinic's identifier first, else a number taken
+// as the record id. No value, and *error the one-line message, when there is none.
+std::optional<storage::Patient> findPatient(storage::ClinicalRecords& records, const QString& who,
+                                            QString* error);
 
 }  // namespace turmell::cli

@@ -250,19 +250,10 @@ int runProgress(const QStringList& arguments) {
     return kExitDataError;
   }
   storage::ClinicalRecords records(*db);
-  // The clinic's identifier first; a number that is no identifier is taken as the record id.
-  std::optional<storage::Patient> found = records.patientByIdentifier(who);
+  QString error;
+  const std::optional<storage::Patient> found = findPatient(records, who, &error);
   if (!found) {
-    bool isId = false;
-    const qint64 id = who.toLongLong(&isId);
-    if (isId && id > 0) found = records.patient(id);
-  }
-  if (!found) {
-    printError(command, records.lastReadError().isEmpty()
-                            ? QStringLiteral("no patient \"%1\" (neither an identifier nor a "
-                                             "record id)")
-                                  .arg(who)
-                            : records.lastReadError());
+    printError(command, error);
     return kExitDataError;
   }
   const session::PatientProgress progress = session::patientProgress(records, found->id, options);

@@ -6,8 +6,10 @@
 #include "CliCommon.h"
 #include "Commands.h"
 #include "turmell/Version.h"
+#include "turmell/report/ProgressReport.h"
 #include "turmell/report/ReportData.h"
 #include "turmell/report/ReportExport.h"
+#include "turmell/session/PatientProgress.h"
 #include "turmell/storage/ClinicalRecords.h"
 #include "turmell/storage/Database.h"
 
@@ -20,6 +22,31 @@ QSettings guiSettings() {
   return QSettings(QString::fromLatin1(kOrganizationName), QString::fromLatin1(kApplicationName));
 }
 
+// The progress report of `who`'s ankle (`side`, or the one 'turmell-cli progress' chooses).
+int writeProgressReport(storage::Database& db, storage::ClinicalRecords& records,
+                        const QString& who, std::optional<storage::Side> side,
+                        const report::ReportOptions& options, const QString& path) {
+  const QString command = QStringLiteral("report");
+  QString error;
+  const std::optional<storage::Patient> patient = findPatient(records, who, &error);
+  if (!patient) {
+    printError(command, error);
+    return kExitDataError;
+  }
+  if (!side) side = session::patientProgress(records, patient->id).side;
+  const auto data = report::loadProgressReportData(records, patient->id, *side, &error);
+  if (!data) {
+    printError(command, error);
+    return kExitDataError;
+  }
+  const report::ExportOutcome outcome = report::exportProgressReport(db, *data, options, path);
+  if (!outcome.ok) {
+    printError(command, outcome.message);
+    return kExitDataError;
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int runReport(const QStringList& arguments) {
@@ -29,10 +56,12 @@ int runReport(const QStringList& arguments) {
   const QString command = QStringLiteral("report");
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral(
-      "Writes a session's report from its stored result: the PDF (A4, English or Spanish), the "
-      "results CSV (one row per axis) or, with --samples, the per-sample CSV (poses and θ1/θ2). "
-      "The file is written whole or not at all, and the export is recorded in the audit log. "
-      "Columns and contents: docs/report.md."));
+      "Writes a session's report from its stored result: the PDF (A4, English or Spanish; page 1 "
+      "the clinical summary, then the technical pages), the results CSV (one row per axis) or, "
+      "with --samples, the per-sample CSV (poses and θ1/θ2). With --progress --patient, the "
+      "progress report PDF instead: every visit of one ankle, the changes between visits and "
+      "left against right. The file is written whole or not at all, and the export is recorded "
+      "in the audit log. Columns and contents: docs/report.md."));
   const QCommandLineOption database(QStringLiteral("database"),
                                     QStringLiteral("SQLite file or postgresql:... settings."),
                                     QStringLiteral("DB"));
@@ -40,8 +69,21 @@ int runReport(const QStringList& arguments) {
                                    QStringLiteral("ID"));
   const QCommandLineOption format(QStringLiteral("format"), QStringLiteral("pdf (default) or csv."),
                                   QStringLiteral("FORMAT"), QStringLiteral("pdf"));
+  const QCommandLineOption progress(
+      QStringLiteral("progress"),
+      QStringLiteral("The progress report of one patient's ankle (PDF) instead of a session's "
+                     "report; needs --patient."));
+  const QCommandLineOption patient(
+      QStringLiteral("patient"),
+      QStringLiteral("With --progress: the patient, the clinic's identifier or the record id."),
+      QStringLiteral("ID"));
+  const QCommandLineOption side(
+      QStringLiteral("side"),
+      QStringLiteral("With --progress: left or right (default: the patient's involved side, else "
+                     "the side of the newest visit, as 'turmell-cli progress')."),
+      QStringLiteral("SIDE"));
   const QCommandLineOption language(
-      QStringLiteral("lang"),
+      QStringList{QStringLiteral("lang"), QStringLiteral("language")},
       QStringLiteral("Report language, en or es (default: the application's language setting, "
                      "else English)."),
       QStringLiteral("LANG"));
@@ -59,12 +101,43 @@ int runReport(const QStringList& arguments) {
       QStringLiteral("Logo image (PNG, JPEG) for the header (default: the application's "
                      "setting)."),
       QStringLiteral("FILE"));
-  parser.addOptions({database, session, format, language, samples, out, clinic, logo});
+  parser.addOptions(
+      {database, session, progress, patient, side, format, language, samples, out, clinic, logo});
   if (auto exit = parseOptionsOrExit(parser, arguments, command)) return *exit;
-  if (auto exit = requireOptions(parser, {&database, &session, &out}, command)) return *exit;
+  const bool progressReport = parser.isSet(progress);
+  if (progressReport) {
+    if (auto exit = requireOptions(parser, {&database, &patient, &out}, command)) return *exit;
+    for (const QCommandLineOption* o : {&session, &samples})
+      if (parser.isSet(*o)) {
+        printError(command,
+                   QStringLiteral("--%1 does not go with --progress").arg(o->names().constFirst()));
+        return kExitUsage;
+      }
+    if (parser.value(format) != QLatin1String("pdf")) {
+      printError(command, QStringLiteral("the progress report is a PDF (--format pdf)"));
+      return kExitUsage;
+    }
+  } else {
+    if (auto exit = requireOptions(parser, {&database, &session, &out}, command)) return *exit;
+    for (const QCommandLineOption* o : {&patient, &side})
+      if (parser.isSet(*o)) {
+        printError(command, QStringLiteral("--%1 needs --progress").arg(o->names().constFirst()));
+        return kExitUsage;
+      }
+  }
+  std::optional<storage::Side> chosenSide;
+  if (parser.isSet(side)) {
+    chosenSide = storage::sideFromString(parser.value(side));
+    if (!chosenSide) {
+      printError(command,
+                 QStringLiteral("--side \"%1\" is not left or right").arg(parser.value(side)));
+      return kExitUsage;
+    }
+  }
 
   qint64 sessionId = 0;
-  if (auto exit = sessionOption(parser, session, command, &sessionId)) return *exit;
+  if (!progressReport)
+    if (auto exit = sessionOption(parser, session, command, &sessionId)) return *exit;
   const QString formatText = parser.value(format);
   if (formatText != QLatin1String("pdf") && formatText != QLatin1String("csv")) {
     printError(command, QStringLiteral("--format \"%1\" is not pdf or csv").arg(formatText));
@@ -120,6 +193,9 @@ int runReport(const QStringList& arguments) {
   }
   storage::ClinicalRecords records(*db);
   QString error;
+  if (progressReport)
+    return writeProgressReport(*db, records, parser.value(patient).trimmed(), chosenSide, options,
+                               parser.value(out));
   const auto data = report::loadReportData(records, sessionId, &error);
   if (!data) {
     printError(command, error);

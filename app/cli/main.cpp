@@ -50,7 +50,8 @@ const std::vector<Subcommand>& subcommands() {
        turmell::cli::runExport},
       {"demo", "a whole simulated session (trials and analysis) into the records database",
        turmell::cli::runDemo},
-      {"report", "a session's report: PDF, results CSV or per-sample CSV", turmell::cli::runReport},
+      {"report", "a session's report (PDF, results or per-sample CSV) or a progress report",
+       turmell::cli::runReport},
       {"progress", "one patient's results over visits: changes, left against right",
        turmell::cli::runProgress},
   };
