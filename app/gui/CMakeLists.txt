@@ -10,6 +10,8 @@ add_library(turmell_gui_app STATIC
   EnumMapping.h
   SessionController.cpp
   SessionDemo.cpp
+  SessionReports.cpp
+  WorkerPriority.h
   SessionController.h
   StallMonitor.h
   WizardSource.cpp

@@ -22,14 +22,11 @@
 #include <QtConcurrent>
 #include <algorithm>
 #include <cmath>
-#ifdef __linux__
-#include <pthread.h>
-#include <sched.h>
-#endif
 
 #include "EnumMapping.h"
 #include "ProgressPreparation.h"
 #include "WizardSource.h"
+#include "WorkerPriority.h"
 #include "turmell/Version.h"
 #include "turmell/acquisition/SerialTransport.h"
 #include "turmell/acquisition/SimulatedDevice.h"
@@ -65,42 +62,7 @@
 
 namespace turmell::app {
 
-namespace {
-
-// Below the GUI thread's priority, at the normal share of the CPU: the calling worker thread
-// becomes batch work (Linux: SCHED_BATCH, per thread, inherited by the threads it starts), which
-// never preempts the GUI thread when it wakes and is preempted by it, but is not starved by other
-// processes. (nice +10 was: on a loaded 2-core machine the fit the user waits for got a few
-// percent of a core, 0.45 s of CPU taking 4.7 s; see docs/gui.md, Speed.)
-void runBelowGuiPriority() {
-#ifdef __linux__
-  static thread_local bool batch = false;
-  if (!batch) {
-    sched_param normal{};
-    normal.sched_priority = 0;
-    pthread_setschedparam(pthread_self(), SCHED_BATCH, &normal);
-    batch = true;
-  }
-#endif
-}
-
-// The report's options in the GUI: the Report view's language, the clinic's name and logo from
-// the settings (report/clinic_name, report/logo), and the live 3D view as the snapshot when it is
-// on screen (Qt3D renders only exposed windows; else the report paints its own view).
-report::ReportOptions reportOptions(ui::MainWindow& window) {
-  report::ReportOptions o;
-  o.language =
-      report::parseLanguage(window.reportView()->language()).value_or(report::Language::English);
-  QSettings settings;
-  o.clinicName = settings.value(QStringLiteral("report/clinic_name")).toString();
-  const QString logo = settings.value(QStringLiteral("report/logo")).toString();
-  if (!logo.isEmpty()) o.logo = QImage(logo);
-  ui::PlatformView* view = window.liveView()->platformView();
-  if (view->rendering() && view->isVisible()) o.snapshot = view->renderToImage(1500);
-  return o;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 namespace {
 
@@ -226,45 +188,10 @@ SessionController::SessionController(ui::MainWindow& window, ui::AppSettings set
   connect(&m_window, &ui::MainWindow::reportRequested, this, &SessionController::showReportPreview);
   connect(m_window.reportView(), &ui::ReportView::refreshRequested, this,
           &SessionController::showReportPreview);
-  connect(
-      m_window.reportView(), &ui::ReportView::exportRequested, this,
-      [this](const QString& format, const QString& language) {
-        if (!m_records || !m_workspace) return;
-        QString error;
-        const std::optional<report::ReportData> data =
-            report::loadReportData(*m_records, m_workspace->session.id, &error);
-        if (!data || !data->result) {
-          m_window.notice()->showNotice(
-              data ? tr("The session has no stored result to export: analyse it first.") : error,
-              ui::NoticeBar::Level::Error);
-          return;
-        }
-        const bool pdf = format == QLatin1String("pdf");
-        // Qt's own dialog on every platform (and offscreen in tests).
-        QFileDialog dialog(&m_window,
-                           pdf ? tr("Export the report as PDF") : tr("Export the results as CSV"));
-        dialog.setObjectName(QStringLiteral("reportExportDialog"));
-        dialog.setOption(QFileDialog::DontUseNativeDialog);
-        dialog.setAcceptMode(QFileDialog::AcceptSave);
-        dialog.setNameFilter(pdf ? tr("PDF documents (*.pdf)") : tr("CSV files (*.csv)"));
-        dialog.setDefaultSuffix(pdf ? QStringLiteral("pdf") : QStringLiteral("csv"));
-        dialog.selectFile(QStringLiteral("%1-%2-session-%3.%4")
-                              .arg(data->patient.identifier, storage::toString(data->session.side))
-                              .arg(data->session.id)
-                              .arg(pdf ? QStringLiteral("pdf") : QStringLiteral("csv")));
-        if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) return;
-        report::ReportOptions options = reportOptions(m_window);
-        options.language = report::parseLanguage(language).value_or(options.language);
-        const QString path = dialog.selectedFiles().constFirst();
-        const report::ExportOutcome out = report::exportReport(
-            m_records->database(), *data, options,
-            pdf ? report::ExportFormat::Pdf : report::ExportFormat::ResultsCsv, path);
-        if (out.ok)
-          m_window.notice()->showNotice(tr("Exported %1.").arg(QDir::toNativeSeparators(path)),
-                                        ui::NoticeBar::Level::Info);
-        else
-          m_window.notice()->showNotice(out.message, ui::NoticeBar::Level::Error);
-      });
+  connect(m_window.reportView(), &ui::ReportView::exportRequested, this,
+          &SessionController::exportFromReportView);
+  connect(m_window.progressView(), &ui::ProgressView::progressReportRequested, this,
+          &SessionController::exportProgressReport);
 
   // Patients and sessions.
   connect(m_window.patientPanel(), &ui::PatientPanel::patientSelected, this,
@@ -1177,31 +1104,6 @@ void SessionController::restoreDatabase() {
         ui::NoticeBar::Level::Info);
 }
 
-void SessionController::printReport() {
-  if (!m_records || !m_workspace) return;
-  QString error;
-  const std::optional<report::ReportData> data =
-      report::loadReportData(*m_records, m_workspace->session.id, &error);
-  if (!data || !data->result) {
-    m_window.notice()->showNotice(
-        data ? tr("The session has no stored result to print: analyse it first.") : error,
-        ui::NoticeBar::Level::Error);
-    return;
-  }
-  const report::ReportContent content = report::buildReport(*data, reportOptions(m_window));
-  QPrinter printer(QPrinter::HighResolution);
-  printer.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait,
-                                    QMarginsF(0, 0, 0, 0), QPageLayout::Millimeter));
-  printer.setFullPage(true);
-  printer.setDocName(content.title);
-  QPrintPreviewDialog preview(&printer, &m_window);
-  preview.setObjectName(QStringLiteral("printPreview"));
-  preview.setWindowTitle(tr("Print the report"));
-  connect(&preview, &QPrintPreviewDialog::paintRequested, this,
-          [&content](QPrinter* p) { report::paintReport(content, *p); });
-  preview.exec();
-}
-
 void SessionController::newSession() {
   if (!m_records || !m_patient) return;
   QSettings store;
@@ -1473,42 +1375,6 @@ void SessionController::showGeodesic(const QPointF& from, const QPointF& to) {
     return analysis::geodesic(model, Eigen::Vector2d(from.x(), from.y()),
                               Eigen::Vector2d(to.x(), to.y()));
   }));
-}
-
-void SessionController::showReportPreview() {
-  if (!m_records || !m_workspace) return;
-  QString error;
-  const std::optional<report::ReportData> data =
-      report::loadReportData(*m_records, m_workspace->session.id, &error);
-  if (!data) {
-    m_window.notice()->showNotice(error, ui::NoticeBar::Level::Error);
-    return;
-  }
-  if (!data->result) return;  // the view keeps its "analyse the session first"
-  // The report's pictures (QPainter on QImage) and the document's layout are built on a worker;
-  // the document is moved to the GUI thread before it is handed over.
-  const int request = ++m_previewRequest;
-  const quint64 generation = m_generation;
-  QThread* gui = thread();
-  auto* watcher = new QFutureWatcher<QTextDocument*>(this);
-  connect(watcher, &QFutureWatcher<QTextDocument*>::finished, this,
-          [this, watcher, request, generation] {
-            QTextDocument* document = watcher->result();
-            watcher->deleteLater();
-            if (request == m_previewRequest && generation == m_generation)
-              m_window.reportView()->setPreviewDocument(document);
-            else
-              delete document;  // superseded by a newer preview or another session
-          });
-  const QFuture<QTextDocument*> task = QtConcurrent::run(
-      &m_background, [reportData = *data, options = reportOptions(m_window), gui] {
-        runBelowGuiPriority();
-        QTextDocument* document = report::makeDocument(report::buildReport(reportData, options));
-        document->moveToThread(gui);
-        return document;
-      });
-  m_previewTasks.addFuture(task);
-  watcher->setFuture(task);
 }
 
 }  // namespace turmell::app

@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <variant>
 #include <vector>
 
 #include "LinkWorker.h"
@@ -18,6 +19,8 @@
 #include "turmell/device/DeviceProfile.h"
 #include "turmell/model/PatientListModel.h"
 #include "turmell/model/SessionListModel.h"
+#include "turmell/report/ProgressReport.h"
+#include "turmell/report/ReportData.h"
 #include "turmell/session/DeviceCalibration.h"
 #include "turmell/session/SessionAnalysis.h"
 #include "turmell/session/SessionWorkspace.h"
@@ -36,6 +39,9 @@ class QTextDocument;
 // link on its own thread, the guided capture and the axis fit in the background. This is the
 // only place that knows both sides.
 namespace turmell::app {
+
+// One of the two reports, as read from the records: a session's or the progress of one side.
+using LoadedReport = std::variant<report::ReportData, report::ProgressReportData>;
 
 class SessionController : public QObject {
   Q_OBJECT
@@ -102,7 +108,17 @@ class SessionController : public QObject {
   const analysis::TwoAxisModel* liveModel(QString* source, QString* why);
   void backupDatabase();
   void restoreDatabase();
+  // Reports (SessionReports.cpp): the Report view's choice, the open session's report or the
+  // progress of its side, previewed, printed or exported; the Progress view's progress report.
   void printReport();
+  void exportFromReportView(const QString& format, const QString& language);
+  void exportProgressReport(ui::Side side);
+  // The report the Report view asks for. None, with *problem saying why, when it cannot be
+  // shown; *nothingYet when that is only because there is no stored result yet.
+  std::optional<LoadedReport> loadReportOfView(QString* problem, bool* nothingYet);
+  // The progress report data of a side with the settings' repeatability.
+  std::optional<report::ProgressReportData> loadProgressReport(qint64 patientId, storage::Side side,
+                                                               QString* error);
   void newSession();
   // A session of the selected patient, created and opened; its id, 0 on failure (noticed).
   qint64 createSession(storage::Side side, const QString& examiner, const QString& notes);

@@ -9,18 +9,25 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QFile>
+#include <QFileDialog>
 #include <QLabel>
+#include <QProcess>
 #include <QSignalSpy>
+#include <QStandardPaths>
 #include <QTableView>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTextDocument>
+#include <QTimer>
 #include <cmath>
 #include <memory>
 
 #include "KnownVisits.h"
 #include "SessionController.h"
 #include "turmell/device/DeviceProfile.h"
+#include "turmell/storage/AuditLog.h"
 #include "turmell/storage/ClinicalRecords.h"
 #include "turmell/storage/Database.h"
 #include "turmell/storage/DatabaseConfig.h"
@@ -29,6 +36,7 @@
 #include "turmell/ui/NoticeBar.h"
 #include "turmell/ui/PatientPanel.h"
 #include "turmell/ui/ProgressView.h"
+#include "turmell/ui/ReportView.h"
 
 namespace turmell::app {
 namespace {
@@ -56,6 +64,31 @@ int findRow(const QTableWidget* table, const QStringList& cells) {
     if (all) return r;
   }
   return -1;
+}
+
+// Answers the next modal dialog of type T (polled: exec() blocks the caller).
+template <typename T>
+std::shared_ptr<bool> answerNextModal(std::function<void(T&)> answer) {
+  auto answered = std::make_shared<bool>(false);
+  auto* poll = new QTimer(qApp);
+  poll->setInterval(50);
+  QObject::connect(poll, &QTimer::timeout, [poll, answered, answer] {
+    auto* dialog = qobject_cast<T*>(QApplication::activeModalWidget());
+    if (!dialog || !dialog->isVisible()) return;
+    poll->stop();
+    poll->deleteLater();
+    answer(*dialog);
+    *answered = true;
+  });
+  poll->start();
+  return answered;
+}
+
+QString pdfText(const QString& pdf) {
+  QProcess p;
+  p.start(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
+  if (!p.waitForFinished(60000)) return {};
+  return QString::fromUtf8(p.readAllStandardOutput());
 }
 
 QString shortDate(int month) {
@@ -236,6 +269,67 @@ TEST_F(ProgressViewTest, AnotherPatientLeavesNothingOfTheFirstOnScreen) {
   ASSERT_TRUE(summary);
   EXPECT_TRUE(summary->text().contains(QStringLiteral("No analysed session")));
   EXPECT_FALSE(view()->findChild<QWidget*>(QStringLiteral("exportProgressReport"))->isEnabled());
+}
+
+// The progress report of a side, from the Progress view's button (through the save dialog) and
+// from the Report view's "Report of: progress": every visit of that side, audited.
+TEST_F(ProgressViewTest, ThePrintedProgressReportHoldsEveryVisitOfTheSide) {
+  ASSERT_TRUE(m_controller->openSession(m_known.left3));
+  const QString pdf = m_dir.filePath(QStringLiteral("left-progress.pdf"));
+  QString suggested;
+  const auto answered = answerNextModal<QFileDialog>([&](QFileDialog& d) {
+    suggested = d.selectedFiles().value(0);
+    d.selectFile(pdf);
+    QMetaObject::invokeMethod(&d, "accept", Qt::QueuedConnection);
+  });
+  ASSERT_EQ(view()->chosenSide(), ui::Side::Left);
+  emit view()->progressReportRequested(ui::Side::Left);
+  ASSERT_TRUE(*answered);
+  EXPECT_TRUE(suggested.endsWith(QStringLiteral("KV-1-left-progress.pdf")))
+      << suggested.toStdString();
+  ASSERT_TRUE(QFile::exists(pdf)) << m_window->notice()->text().toStdString();
+  {
+    auto db = storage::Database::open(storage::DatabaseConfig::sqlite(m_path));
+    ASSERT_TRUE(db);
+    bool audited = false;
+    for (const storage::AuditEntry& e : storage::auditEntries(*db, QStringLiteral("patients")))
+      audited = audited || (e.rowId == m_known.patientId &&
+                            e.newValues.contains(QStringLiteral("progress report exported")));
+    EXPECT_TRUE(audited);
+  }
+  if (!QStandardPaths::findExecutable(QStringLiteral("pdftotext")).isEmpty()) {
+    const QString t = pdfText(pdf);
+    EXPECT_TRUE(t.contains(QStringLiteral("Known Visits"))) << t.left(800).toStdString();
+    for (const char* df : {"10.0", "14.0", "23.0"})
+      EXPECT_TRUE(t.contains(QString::fromLatin1(df))) << df;
+  }
+
+  // The Report view: the progress of the open session's side, previewed; no CSV for it.
+  ui::ReportView* report = m_window->reportView();
+  report->setContents(QStringLiteral("progress"));
+  ASSERT_EQ(report->contents(), QStringLiteral("progress"));
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] {
+        return report->hasDocument() &&
+               report->previewText().contains(QStringLiteral("Progress report"));
+      },
+      60000))
+      << report->previewText().left(400).toStdString() << "\n"
+      << m_window->notice()->text().toStdString();
+  for (const char* df : {"10.0", "14.0", "23.0"})
+    EXPECT_TRUE(report->previewText().contains(QString::fromLatin1(df))) << df;
+  auto* csv = report->findChild<QWidget*>(QStringLiteral("exportCsv"));
+  ASSERT_TRUE(csv);
+  EXPECT_FALSE(csv->isEnabled());
+  const QString progressTitle = report->previewTitle();
+  EXPECT_TRUE(progressTitle.contains(QStringLiteral("Progress"))) << progressTitle.toStdString();
+  // Back to the session's report, and its CSV.
+  report->setContents(QStringLiteral("session"));
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return report->hasDocument() && report->previewTitle() != progressTitle; }, 60000));
+  EXPECT_TRUE(report->previewTitle().contains(QStringLiteral("Ankle axis report")))
+      << report->previewTitle().toStdString();
+  EXPECT_TRUE(csv->isEnabled());
 }
 
 // The repeatability is the settings' (Settings dialog): without one, the 4° change from January

@@ -24,6 +24,8 @@ class ReportView : public QWidget {
   // the previous one is deleted.
   void setPreviewDocument(QTextDocument* document);
   QString previewText() const;
+  // The shown report document's title (empty without one).
+  QString previewTitle() const;
   // Back to "no report yet" with the exports disabled (another session is shown).
   void clearPreview();
   bool hasDocument() const { return m_document != nullptr; }
@@ -31,6 +33,10 @@ class ReportView : public QWidget {
   // The report language chosen: "en" or "es".
   QString language() const;
   void setLanguage(const QString& language);
+  // What the report holds: "session" (this session's report) or "progress" (every analysed
+  // visit of this session's side). The CSV export is the session's only.
+  QString contents() const;
+  void setContents(const QString& contents);
 
  signals:
   // format: "pdf" or "csv"; language: "en" or "es".
@@ -42,6 +48,7 @@ class ReportView : public QWidget {
   QTextBrowser* m_preview = nullptr;
   QTextDocument* m_document = nullptr;  // the shown report document, owned
   QComboBox* m_language = nullptr;
+  QComboBox* m_contents = nullptr;
   QPushButton* m_pdf = nullptr;
   QPushButton* m_csv = nullptr;
 };
