@@ -476,7 +476,6 @@ QTextDocument* makeDocument(const ReportContent& content, QObject* parent) {
   base.setPointSizeF(8.5);
   doc->setDefaultFont(base);
   doc->setDocumentMargin(0);
-  doc->setMetaInformation(QTextDocument::DocumentTitle, content.title);
   if (!content.logo.isNull())
     doc->addResource(QTextDocument::ImageResource, QUrl(QLatin1String(kLogoUrl)), content.logo);
   for (const auto& [url, image] :
@@ -487,6 +486,8 @@ QTextDocument* makeDocument(const ReportContent& content, QObject* parent) {
     if (!image->isNull())
       doc->addResource(QTextDocument::ImageResource, QUrl(QLatin1String(url)), *image);
   doc->setHtml(content.html);
+  // After setHtml, which sets the title from the HTML's (none) and so cleared an earlier one.
+  doc->setMetaInformation(QTextDocument::DocumentTitle, content.title);
   // Any letter spacing turns ligatures off: "fi" stays two letters, so the PDF's text is
   // searchable and copyable as written ("identifiable", not "identi\ufb01able").
   QTextCharFormat spacing;
