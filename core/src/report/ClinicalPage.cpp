@@ -12,8 +12,8 @@ namespace {
 using namespace html;
 using analysis::ClinicalQuantity;
 
-constexpr double kClinicalChartHeight_px = 104.0;
-constexpr double kProgressChartHeight_px = 100.0;
+constexpr double kClinicalChartHeight_px = 96.0;
+constexpr double kProgressChartHeight_px = 92.0;
 
 std::optional<double> publishedMean(ClinicalQuantity q) {
   for (const analysis::PublishedAngle& a : analysis::publishedAxisAngles())
@@ -61,8 +61,8 @@ QString lsiCell(const ReportText& t, const analysis::SymmetryRow& r) {
   if (std::isfinite(r.lsiCi95_percent))
     s += QStringLiteral(" ± ") + t.number(r.lsiCi95_percent, 0) + QStringLiteral(" %");
   if (r.belowThreshold && *r.belowThreshold)
-    s += QStringLiteral(" <b style=\"color: %2;\">%1</b>")
-             .arg(t(QT_TRANSLATE_NOOP("Report", "below 90 %")), QLatin1String(kAlert));
+    s += QStringLiteral(" <b style=\"color: %2;\">&lt; %1 %</b>")
+             .arg(t.number(analysis::kLsiThreshold_percent, 0), QLatin1String(kAlert));
   return s;
 }
 
@@ -95,9 +95,11 @@ QString clinicalSummarySection(const ReportText& t, const ReportData& d) {
     if (d.patient.involvedSide) options.involved = session::ankleSide(*d.patient.involvedSide);
     const bool left = d.session.side == storage::Side::Left;
     symmetry = analysis::compareSides(left ? s : o, left ? o : s, options);
-    otherHeader =
-        sideName(t, d.otherSide->session.side) +
-        QStringLiteral(" (%1)").arg(t.date(d.otherSide->session.startedAt.toLocalTime().date()));
+    // The other side's date only when it was not measured on the same day.
+    otherHeader = sideName(t, d.otherSide->session.side);
+    const QDate otherDay = d.otherSide->session.startedAt.toLocalTime().date();
+    if (otherDay != d.session.startedAt.toLocalTime().date())
+      otherHeader += QStringLiteral(" (%1)").arg(t.date(otherDay));
   }
   QString h = heading(t(QT_TRANSLATE_NOOP("Report", "Clinical summary")));
   h += image(kClinicalUrl, kClinicalChartHeight_px);
@@ -108,7 +110,7 @@ QString clinicalSummarySection(const ReportText& t, const ReportData& d) {
   if (!symmetry.empty()) {
     header << otherHeader << t(QT_TRANSLATE_NOOP("Report", "Left − right"))
            << t(QT_TRANSLATE_NOOP("Report", "Symmetry index³"));
-    widths = QStringLiteral("27,13,12,14,12,22");
+    widths = QStringLiteral("30,13,11,14,12,20");
   }
   const int columns = static_cast<int>(header.size());
   h += tableStart(header, widths);
@@ -210,7 +212,7 @@ QString symmetryTable(const ReportText& t, const std::vector<analysis::SymmetryR
       {QString(), t(QT_TRANSLATE_NOOP("Report", "Left")), t(QT_TRANSLATE_NOOP("Report", "Right")),
        t(QT_TRANSLATE_NOOP("Report", "Left − right")),
        t(QT_TRANSLATE_NOOP("Report", "Symmetry index³"))},
-      QStringLiteral("32,17,17,16,18"));
+      QStringLiteral("28,16,16,16,24"));
   for (const analysis::SymmetryRow& r : rows)
     h += row({quantityName(t, r.quantity), valueCell(t, r.left), valueCell(t, r.right),
               valueCell(t, r.difference, true), lsiCell(t, r)});

@@ -386,8 +386,8 @@ ReportContent buildReport(const ReportData& d, const ReportOptions& options) {
   h += tableStart({}, {});
   auto pair = [&](const char* l1, const QString& v1, const char* l2, const QString& v2) {
     h += QStringLiteral(
-             "<tr><td width=\"15%\" style=\"color: %5;\">%1</td><td width=\"33%\">%2</td>"
-             "<td width=\"14%\" style=\"color: %5;\">%3</td><td width=\"38%\">%4</td></tr>")
+             "<tr><td width=\"17%\" style=\"color: %5;\">%1</td><td width=\"31%\">%2</td>"
+             "<td width=\"15%\" style=\"color: %5;\">%3</td><td width=\"37%\">%4</td></tr>")
              .arg(t(l1), v1, t(l2), v2, QLatin1String(kLabel));
   };
   pair(QT_TRANSLATE_NOOP("Report", "Patient"), QStringLiteral("<b>%1</b>").arg(value(p.name)),
