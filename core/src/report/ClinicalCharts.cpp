@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "ChartStyle.h"
+#include "ClinicalPage.h"
 #include "ReportHtml.h"
 #include "turmell/analysis/AnatomicalAngles.h"
 #include "turmell/report/ReportCharts.h"
@@ -18,27 +19,6 @@ using analysis::ClinicalValue;
 
 const QColor kValue(0x2c, 0x6e, 0xb5);
 const QColor kFlag(0xb0, 0x3a, 0x2e);
-
-double romReferenceOf(ClinicalQuantity q) {
-  const RomReference r = romReference();
-  switch (q) {
-    case ClinicalQuantity::Dorsiflexion:
-      return r.dorsiflexion_deg;
-    case ClinicalQuantity::Plantarflexion:
-      return r.plantarflexion_deg;
-    case ClinicalQuantity::Inversion:
-      return r.inversion_deg;
-    default:
-      break;
-  }
-  return r.eversion_deg;
-}
-
-double publishedMeanOf(ClinicalQuantity q) {
-  for (const analysis::PublishedAngle& a : analysis::publishedAxisAngles())
-    if (analysis::clinicalQuantityKey(q) == QLatin1String(a.key)) return a.mean_deg;
-  return std::nan("");
-}
 
 // Value ± interval as low and high ends (the value alone when there is no interval).
 std::pair<double, double> extent(const ClinicalValue& v) {
@@ -92,7 +72,7 @@ void summaryPanel(QPainter& p, const ReportText& t, const analysis::ClinicalSumm
                     area.height() - 40 * unit);
   double lo = bars ? 0.0 : 1e9, hi = bars ? 0.0 : -1e9;
   for (const ClinicalQuantity q : quantities) {
-    const double ref = bars ? romReferenceOf(q) : publishedMeanOf(q);
+    const double ref = bars ? romReferenceOf(q) : publishedMeanOf(q).value_or(std::nan(""));
     lo = std::min(lo, ref);
     hi = std::max(hi, ref);
     if (!s[q].known()) continue;
@@ -137,7 +117,7 @@ void summaryPanel(QPainter& p, const ReportText& t, const analysis::ClinicalSumm
       p.drawText(QRectF(plot.left() + 4 * unit, y - rowHeight / 2, plot.width(), rowHeight),
                  Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("—"));
     }
-    const double ref = bars ? romReferenceOf(q) : publishedMeanOf(q);
+    const double ref = bars ? romReferenceOf(q) : publishedMeanOf(q).value_or(std::nan(""));
     p.setPen(QPen(kTc, 2.0 * unit));
     if (bars) {
       p.drawLine(QPointF(x(ref), y - 12 * unit), QPointF(x(ref), y + 12 * unit));

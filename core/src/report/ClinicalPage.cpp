@@ -15,27 +15,6 @@ using analysis::ClinicalQuantity;
 constexpr double kClinicalChartHeight_px = 96.0;
 constexpr double kProgressChartHeight_px = 92.0;
 
-std::optional<double> publishedMean(ClinicalQuantity q) {
-  for (const analysis::PublishedAngle& a : analysis::publishedAxisAngles())
-    if (analysis::clinicalQuantityKey(q) == QLatin1String(a.key)) return a.mean_deg;
-  return std::nullopt;
-}
-
-double romReferenceOf(ClinicalQuantity q) {
-  const RomReference r = romReference();
-  switch (q) {
-    case ClinicalQuantity::Dorsiflexion:
-      return r.dorsiflexion_deg;
-    case ClinicalQuantity::Plantarflexion:
-      return r.plantarflexion_deg;
-    case ClinicalQuantity::Inversion:
-      return r.inversion_deg;
-    default:
-      break;
-  }
-  return r.eversion_deg;
-}
-
 QString image(const char* url, double height_px) {
   return QStringLiteral("<p style=\"margin: 0;\"><img src=\"%1\" width=\"%2\" height=\"%3\"></p>")
       .arg(QLatin1String(url))
@@ -71,6 +50,27 @@ QString dateOf(const ReportText& t, const session::ProgressVisit& v) {
 }
 
 }  // namespace
+
+std::optional<double> publishedMeanOf(ClinicalQuantity q) {
+  for (const analysis::PublishedAngle& a : analysis::publishedAxisAngles())
+    if (analysis::clinicalQuantityKey(q) == QLatin1String(a.key)) return a.mean_deg;
+  return std::nullopt;
+}
+
+double romReferenceOf(ClinicalQuantity q) {
+  const RomReference r = romReference();
+  switch (q) {
+    case ClinicalQuantity::Dorsiflexion:
+      return r.dorsiflexion_deg;
+    case ClinicalQuantity::Plantarflexion:
+      return r.plantarflexion_deg;
+    case ClinicalQuantity::Inversion:
+      return r.inversion_deg;
+    default:
+      break;
+  }
+  return r.eversion_deg;
+}
 
 analysis::ClinicalSummary clinicalSummaryOf(const ReportData& d) {
   return session::clinicalSummaryOf(*d.result, d.session.side);
@@ -128,7 +128,7 @@ QString clinicalSummarySection(const ReportText& t, const ReportData& d) {
     if (analysis::isRangeOfMotion(q)) {
       reference = deg(t, romReferenceOf(q), 0) + QStringLiteral(" (AAOS)¹");
     } else {
-      reference = deg(t, publishedMean(q), 0) + QStringLiteral(" ") +
+      reference = deg(t, publishedMeanOf(q), 0) + QStringLiteral(" ") +
                   t(QT_TRANSLATE_NOOP("Report", "(mean)²"));
     }
     QStringList cells{quantityName(t, q), QStringLiteral("<b>%1</b>").arg(valueCell(t, s[q])),

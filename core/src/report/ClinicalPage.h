@@ -2,6 +2,7 @@
 
 #include <QSize>
 #include <QString>
+#include <optional>
 #include <vector>
 
 #include "turmell/analysis/ClinicalComparison.h"
@@ -15,6 +16,11 @@ namespace turmell::report {
 
 // The clinical summary of the report's stored result (session::clinicalSummaryOf on its side).
 analysis::ClinicalSummary clinicalSummaryOf(const ReportData& d);
+
+// The reference values a quantity is shown against (degrees): the AAOS normal value of a ROM
+// value (romReference()), the published mean of an axis angle (analysis::publishedAxisAngles()).
+double romReferenceOf(analysis::ClinicalQuantity q);
+std::optional<double> publishedMeanOf(analysis::ClinicalQuantity q);
 
 // The size the charts are rendered at (three times their size in the document, for print).
 QSize clinicalChartSize();
