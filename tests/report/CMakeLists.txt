@@ -9,3 +9,12 @@ turmell_add_test(report_tests GUI
   LIBS Turmell::report
   TIMEOUT 600
   ENVIRONMENT TURMELL_PDFTOTEXT=${TURMELL_PDFTOTEXT})
+
+# The clinical first page and the progress report on a patient with three visits of both ankles
+# (session::runDemoVisits, six demo sessions: the suite's cost), and turmell-cli report --progress.
+turmell_add_test(report_progress_tests GUI
+  SOURCES ReportFixture.h ReportProgressTest.cpp
+  LIBS Turmell::report
+  TIMEOUT 600
+  ENVIRONMENT TURMELL_PDFTOTEXT=${TURMELL_PDFTOTEXT})
+add_dependencies(report_progress_tests turmell-cli)

@@ -145,7 +145,8 @@ TEST_F(ReportPdf, IsWrittenInSpanishOnRequest) {
   const QString text = collapsed(exported(Language::Spanish));
   EXPECT_TRUE(text.contains(QStringLiteral("Informe de los ejes del tobillo")));
   EXPECT_TRUE(text.contains(QStringLiteral("tobillo derecho")));
-  EXPECT_TRUE(text.contains(QStringLiteral("Rango de movimiento")));
+  EXPECT_TRUE(text.contains(QStringLiteral("Resumen clínico")));
+  EXPECT_TRUE(text.contains(QStringLiteral("Rango articular")));
   EXPECT_TRUE(text.contains(QStringLiteral("página 1 de %1").arg(m_pages)));
   const storage::Result& r = *m_data.result;
   EXPECT_TRUE(text.contains(vec(r.tc.direction, 3, QStringLiteral("; "), QLatin1Char(','))))
