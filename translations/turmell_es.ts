@@ -191,30 +191,6 @@
         <translation>Sistema de la base del dispositivo, en milímetros: z hacia arriba desde la placa base, y = 0 el plano sagital. Las coordenadas de Plücker de cada eje son (ω : m). La confianza es el semiángulo del cono alrededor de ω y el radio del disco alrededor del punto sagital que contienen los valores verdaderos con una probabilidad del 95 %.</translation>
     </message>
     <message>
-        <source>Range of motion</source>
-        <translation>Rango de movimiento</translation>
-    </message>
-    <message>
-        <source>Movement</source>
-        <translation>Movimiento</translation>
-    </message>
-    <message>
-        <source>Measured</source>
-        <translation>Medido</translation>
-    </message>
-    <message>
-        <source>95 % confidence</source>
-        <translation>Confianza del 95 %</translation>
-    </message>
-    <message>
-        <source>Reference (AAOS)¹</source>
-        <translation>Referencia (AAOS)¹</translation>
-    </message>
-    <message>
-        <source>Of reference</source>
-        <translation>De la referencia</translation>
-    </message>
-    <message>
         <source>Dorsiflexion</source>
         <translation>Dorsiflexión</translation>
     </message>
@@ -473,6 +449,222 @@
     <message>
         <source>Diagnosis</source>
         <translation>Diagnóstico</translation>
+    </message>
+    <message>
+        <source>Range of motion (°)</source>
+        <translation>Rango articular (°)</translation>
+    </message>
+    <message>
+        <source>Axis angles (°)</source>
+        <translation>Ángulos de los ejes (°)</translation>
+    </message>
+    <message>
+        <source>measured, 95 % interval</source>
+        <translation>medido, intervalo del 95 %</translation>
+    </message>
+    <message>
+        <source>AAOS normal value</source>
+        <translation>valor normal de la AAOS</translation>
+    </message>
+    <message>
+        <source>published mean (no spread published)</source>
+        <translation>media publicada (sin dispersión publicada)</translation>
+    </message>
+    <message>
+        <source>No stored results on this side.</source>
+        <translation>No hay resultados guardados de este lado.</translation>
+    </message>
+    <message>
+        <source>value at each visit, 95 % interval</source>
+        <translation>valor en cada visita, intervalo del 95 %</translation>
+    </message>
+    <message>
+        <source>change since the previous visit beyond measurement error</source>
+        <translation>cambio desde la visita anterior más allá del error de medida</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>sí</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>no</translation>
+    </message>
+    <message>
+        <source>Clinical summary</source>
+        <translation>Resumen clínico</translation>
+    </message>
+    <message>
+        <source>Measured ± 95 %</source>
+        <translation>Medido ± 95 %</translation>
+    </message>
+    <message>
+        <source>Reference</source>
+        <translation>Referencia</translation>
+    </message>
+    <message>
+        <source>Left − right</source>
+        <translation>Izquierdo − derecho</translation>
+    </message>
+    <message>
+        <source>Symmetry index³</source>
+        <translation>Índice de simetría³</translation>
+    </message>
+    <message>
+        <source>Range of motion (clinical sense)</source>
+        <translation>Rango articular (sentido clínico)</translation>
+    </message>
+    <message>
+        <source>Axis angles (device frame, right-ankle convention: left ankles mirrored)</source>
+        <translation>Ángulos de los ejes (sistema del dispositivo; el tobillo izquierdo, reflejado)</translation>
+    </message>
+    <message>
+        <source>(mean)²</source>
+        <translation>(media)²</translation>
+    </message>
+    <message>
+        <source>Progress over visits</source>
+        <translation>Evolución por visitas</translation>
+    </message>
+    <message>
+        <source>Since %1 (previous visit)</source>
+        <translation>Desde el %1 (visita anterior)</translation>
+    </message>
+    <message>
+        <source>Beyond error</source>
+        <translation>Más allá del error</translation>
+    </message>
+    <message>
+        <source>Since %1 (first visit)</source>
+        <translation>Desde el %1 (primera visita)</translation>
+    </message>
+    <message>
+        <source>Beyond error: the change is beyond measurement error, its 95 % interval excluding zero once a between-visit repeatability σ of %1° is added for each range-of-motion value. This repeatability is borrowed from goniometry (largest standard error of measurement of weight-bearing dorsiflexion in Konor et al. 2012, Int J Sports Phys Ther 7(3):279–287): the Turmell-Meter has no test-retest study of its own yet.</source>
+        <translation>Más allá del error: el cambio está más allá del error de medida, pues su intervalo del 95 % excluye el cero una vez añadida una repetibilidad entre visitas σ de %1° para cada valor del rango articular. Esta repetibilidad se toma de la goniometría (el mayor error estándar de medida de la dorsiflexión en carga en Konor et al. 2012, Int J Sports Phys Ther 7(3):279–287): el Turmell-Meter no tiene todavía un estudio test-retest propio.</translation>
+    </message>
+    <message>
+        <source>The axis angles&apos; changes are not flagged (—): no repeatability is known for them.</source>
+        <translation>Los cambios de los ángulos de los ejes no se marcan (—): no se conoce su repetibilidad.</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Izquierdo</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Derecho</translation>
+    </message>
+    <message>
+        <source>¹ AAOS normal values (1965), as in Norkin and White, Measurement of Joint Motion (F. A. Davis); the AAOS inversion and eversion are the whole foot&apos;s.</source>
+        <translation>¹ Valores normales de la AAOS (1965), según Norkin y White, Measurement of Joint Motion (F. A. Davis); la inversión y la eversión de la AAOS son las de todo el pie.</translation>
+    </message>
+    <message>
+        <source>² Mean of Isman and Inman 1969 (Bull Prosthet Res 11:97–129), as the Turmell-Meter paper uses it; no spread published.</source>
+        <translation>² Media de Isman e Inman 1969 (Bull Prosthet Res 11:97–129), como la usa el artículo del Turmell-Meter; sin dispersión publicada.</translation>
+    </message>
+    <message>
+        <source>³ Limb symmetry index, involved / uninvolved × 100 %; 90 % is the return-to-sport threshold after ACL reconstruction for strength and hop tests (Hamrin Senorski et al., Br J Sports Med 2025), not validated for ankle range of motion.</source>
+        <translation>³ Índice de simetría, afectado / no afectado × 100 %; el 90 % es el umbral de vuelta al deporte tras la reconstrucción del LCA para pruebas de fuerza y de salto (Hamrin Senorski et al., Br J Sports Med 2025), no validado para el rango articular del tobillo.</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Fecha</translation>
+    </message>
+    <message>
+        <source>Progress report</source>
+        <translation>Informe de evolución</translation>
+    </message>
+    <message>
+        <source>Turmell-Meter progress report</source>
+        <translation>Informe de evolución del Turmell-Meter</translation>
+    </message>
+    <message>
+        <source>Range of motion and axis angles of one ankle over visits, measured with the Turmell-Meter</source>
+        <translation>Rango articular y ángulos de los ejes de un tobillo a lo largo de las visitas, medidos con el Turmell-Meter</translation>
+    </message>
+    <message>
+        <source>Visits</source>
+        <translation>Visitas</translation>
+    </message>
+    <message>
+        <source>Range of motion over visits</source>
+        <translation>Rango articular por visitas</translation>
+    </message>
+    <message>
+        <source>Axis angles over visits</source>
+        <translation>Ángulos de los ejes por visitas</translation>
+    </message>
+    <message>
+        <source>Degrees, each value with its 95 % interval. Range of motion in the clinical sense of the ankle; axis angles in the device frame in the right-ankle convention (left ankles mirrored): TC to shank, the TC axis angle to the shank axis; TC deviation, its transverse-plane deviation; ST inclination, the ST axis inclination above the transverse plane; ST medial deviation.</source>
+        <translation>Grados, cada valor con su intervalo del 95 %. Rango articular en el sentido clínico del tobillo; ángulos de los ejes en el sistema del dispositivo con la convención del tobillo derecho (tobillos izquierdos reflejados): TC–pierna, el ángulo del eje TC con el eje de la pierna; desviación TC, su desviación en el plano transversal; inclinación ST, la inclinación del eje ST sobre el plano transversal; desviación medial ST.</translation>
+    </message>
+    <message>
+        <source>Changes between visits</source>
+        <translation>Cambios entre visitas</translation>
+    </message>
+    <message>
+        <source>One visit only: no change to show.</source>
+        <translation>Una sola visita: no hay cambios que mostrar.</translation>
+    </message>
+    <message>
+        <source>Visit %1, %2 (session %3)</source>
+        <translation>Visita %1, %2 (sesión %3)</translation>
+    </message>
+    <message>
+        <source>No day with a result of each ankle.</source>
+        <translation>Ningún día con un resultado de cada tobillo.</translation>
+    </message>
+    <message>
+        <source>%1 (sessions %2 left, %3 right)</source>
+        <translation>%1 (sesiones %2 izquierda, %3 derecha)</translation>
+    </message>
+    <message>
+        <source>References</source>
+        <translation>Referencias</translation>
+    </message>
+    <message>
+        <source>Left and right, stored values</source>
+        <translation>Izquierdo y derecho, valores guardados</translation>
+    </message>
+    <message>
+        <source>Both fits&apos; stored numbers, not mirrored: device base frame, the range of motion in the senses of the fitted axes. Page 1 compares the sides in the clinical convention.</source>
+        <translation>Los valores guardados de ambos ajustes, sin reflejar: sistema de la base del dispositivo, el rango articular en los sentidos de los ejes ajustados. La página 1 compara los lados en la convención clínica.</translation>
+    </message>
+    <message>
+        <source>Technical details</source>
+        <translation>Detalles técnicos</translation>
+    </message>
+    <message>
+        <source>TC axis angle to the shank axis</source>
+        <translation>Ángulo del eje TC con el eje de la pierna</translation>
+    </message>
+    <message>
+        <source>TC axis transverse-plane deviation</source>
+        <translation>Desviación del eje TC en el plano transversal</translation>
+    </message>
+    <message>
+        <source>ST axis inclination above the transverse plane</source>
+        <translation>Inclinación del eje ST sobre el plano transversal</translation>
+    </message>
+    <message>
+        <source>ST axis medial deviation</source>
+        <translation>Desviación medial del eje ST</translation>
+    </message>
+    <message>
+        <source>TC to shank</source>
+        <translation>TC–pierna</translation>
+    </message>
+    <message>
+        <source>TC deviation</source>
+        <translation>Desviación TC</translation>
+    </message>
+    <message>
+        <source>ST inclination</source>
+        <translation>Inclinación ST</translation>
+    </message>
+    <message>
+        <source>ST medial deviation</source>
+        <translation>Desviación medial ST</translation>
     </message>
 </context>
 <context>
