@@ -12,29 +12,8 @@ namespace {
 using namespace html;
 using analysis::ClinicalQuantity;
 
-constexpr double kClinicalChartHeight_px = 104.0;
-constexpr double kProgressChartHeight_px = 100.0;
-
-std::optional<double> publishedMean(ClinicalQuantity q) {
-  for (const analysis::PublishedAngle& a : analysis::publishedAxisAngles())
-    if (analysis::clinicalQuantityKey(q) == QLatin1String(a.key)) return a.mean_deg;
-  return std::nullopt;
-}
-
-double romReferenceOf(ClinicalQuantity q) {
-  const RomReference r = romReference();
-  switch (q) {
-    case ClinicalQuantity::Dorsiflexion:
-      return r.dorsiflexion_deg;
-    case ClinicalQuantity::Plantarflexion:
-      return r.plantarflexion_deg;
-    case ClinicalQuantity::Inversion:
-      return r.inversion_deg;
-    default:
-      break;
-  }
-  return r.eversion_deg;
-}
+constexpr double kClinicalChartHeight_px = 96.0;
+constexpr double kProgressChartHeight_px = 92.0;
 
 QString image(const char* url, double height_px) {
   return QStringLiteral("<p style=\"margin: 0;\"><img src=\"%1\" width=\"%2\" height=\"%3\"></p>")
@@ -61,8 +40,8 @@ QString lsiCell(const ReportText& t, const analysis::SymmetryRow& r) {
   if (std::isfinite(r.lsiCi95_percent))
     s += QStringLiteral(" ± ") + t.number(r.lsiCi95_percent, 0) + QStringLiteral(" %");
   if (r.belowThreshold && *r.belowThreshold)
-    s += QStringLiteral(" <b style=\"color: %2;\">%1</b>")
-             .arg(t(QT_TRANSLATE_NOOP("Report", "below 90 %")), QLatin1String(kAlert));
+    s += QStringLiteral(" <b style=\"color: %2;\">&lt; %1 %</b>")
+             .arg(t.number(analysis::kLsiThreshold_percent, 0), QLatin1String(kAlert));
   return s;
 }
 
@@ -71,6 +50,27 @@ QString dateOf(const ReportText& t, const session::ProgressVisit& v) {
 }
 
 }  // namespace
+
+std::optional<double> publishedMeanOf(ClinicalQuantity q) {
+  for (const analysis::PublishedAngle& a : analysis::publishedAxisAngles())
+    if (analysis::clinicalQuantityKey(q) == QLatin1String(a.key)) return a.mean_deg;
+  return std::nullopt;
+}
+
+double romReferenceOf(ClinicalQuantity q) {
+  const RomReference r = romReference();
+  switch (q) {
+    case ClinicalQuantity::Dorsiflexion:
+      return r.dorsiflexion_deg;
+    case ClinicalQuantity::Plantarflexion:
+      return r.plantarflexion_deg;
+    case ClinicalQuantity::Inversion:
+      return r.inversion_deg;
+    default:
+      break;
+  }
+  return r.eversion_deg;
+}
 
 analysis::ClinicalSummary clinicalSummaryOf(const ReportData& d) {
   return session::clinicalSummaryOf(*d.result, d.session.side);
@@ -95,9 +95,11 @@ QString clinicalSummarySection(const ReportText& t, const ReportData& d) {
     if (d.patient.involvedSide) options.involved = session::ankleSide(*d.patient.involvedSide);
     const bool left = d.session.side == storage::Side::Left;
     symmetry = analysis::compareSides(left ? s : o, left ? o : s, options);
-    otherHeader =
-        sideName(t, d.otherSide->session.side) +
-        QStringLiteral(" (%1)").arg(t.date(d.otherSide->session.startedAt.toLocalTime().date()));
+    // The other side's date only when it was not measured on the same day.
+    otherHeader = sideName(t, d.otherSide->session.side);
+    const QDate otherDay = d.otherSide->session.startedAt.toLocalTime().date();
+    if (otherDay != d.session.startedAt.toLocalTime().date())
+      otherHeader += QStringLiteral(" (%1)").arg(t.date(otherDay));
   }
   QString h = heading(t(QT_TRANSLATE_NOOP("Report", "Clinical summary")));
   h += image(kClinicalUrl, kClinicalChartHeight_px);
@@ -108,7 +110,7 @@ QString clinicalSummarySection(const ReportText& t, const ReportData& d) {
   if (!symmetry.empty()) {
     header << otherHeader << t(QT_TRANSLATE_NOOP("Report", "Left − right"))
            << t(QT_TRANSLATE_NOOP("Report", "Symmetry index³"));
-    widths = QStringLiteral("27,13,12,14,12,22");
+    widths = QStringLiteral("30,13,11,14,12,20");
   }
   const int columns = static_cast<int>(header.size());
   h += tableStart(header, widths);
@@ -126,7 +128,7 @@ QString clinicalSummarySection(const ReportText& t, const ReportData& d) {
     if (analysis::isRangeOfMotion(q)) {
       reference = deg(t, romReferenceOf(q), 0) + QStringLiteral(" (AAOS)¹");
     } else {
-      reference = deg(t, publishedMean(q), 0) + QStringLiteral(" ") +
+      reference = deg(t, publishedMeanOf(q), 0) + QStringLiteral(" ") +
                   t(QT_TRANSLATE_NOOP("Report", "(mean)²"));
     }
     QStringList cells{quantityName(t, q), QStringLiteral("<b>%1</b>").arg(valueCell(t, s[q])),
@@ -210,7 +212,7 @@ QString symmetryTable(const ReportText& t, const std::vector<analysis::SymmetryR
       {QString(), t(QT_TRANSLATE_NOOP("Report", "Left")), t(QT_TRANSLATE_NOOP("Report", "Right")),
        t(QT_TRANSLATE_NOOP("Report", "Left − right")),
        t(QT_TRANSLATE_NOOP("Report", "Symmetry index³"))},
-      QStringLiteral("32,17,17,16,18"));
+      QStringLiteral("28,16,16,16,24"));
   for (const analysis::SymmetryRow& r : rows)
     h += row({quantityName(t, r.quantity), valueCell(t, r.left), valueCell(t, r.right),
               valueCell(t, r.difference, true), lsiCell(t, r)});
