@@ -286,9 +286,9 @@ bool ProgressChart::event(QEvent* event) {
       if (d >= best) continue;
       best = d;
       const ProgressPoint& pt = points[i];
-      text = tr("%1 ankle, %2: %3° ± %4°")
-                 .arg(StatusBanner::sideName(side), localDate(pt.date), number(pt.value_deg),
-                      number(pt.ci95_deg));
+      text = tr("%1, %2: %3° ± %4°")
+                 .arg(StatusBanner::sideName(side).toLower(), localDate(pt.date),
+                      number(pt.value_deg), number(pt.ci95_deg));
       if (pt.beyondPrevious.value_or(false))
         text += QLatin1Char('\n') + tr("changed beyond measurement error since the previous visit");
     }
@@ -481,7 +481,7 @@ void ProgressView::showChanges() {
     m_changesNote->clear();
   } else if (visits < 2) {
     m_changesNote->setText(
-        tr("The %1 ankle has %n analysed visit(s): changes show from the second visit on.", nullptr,
+        tr("The %1 has %n analysed visit(s): changes show from the second visit on.", nullptr,
            visits)
             .arg(StatusBanner::sideName(side).toLower()));
   } else {
