@@ -806,10 +806,6 @@
         <translation>Los maléolos quedan registrados con esta sesión.</translation>
     </message>
     <message>
-        <source>The session has no stored result to export: analyse it first.</source>
-        <translation>La sesión no tiene un resultado guardado que exportar: analícela primero.</translation>
-    </message>
-    <message>
         <source>Export the report as PDF</source>
         <translation>Exportar el informe como PDF</translation>
     </message>
@@ -1023,10 +1019,6 @@
         <translation>Restaurada desde %1; el archivo sustituido se conserva como .before-restore.</translation>
     </message>
     <message>
-        <source>The session has no stored result to print: analyse it first.</source>
-        <translation>La sesión no tiene ningún resultado guardado que imprimir: analícela primero.</translation>
-    </message>
-    <message>
         <source>Print the report</source>
         <translation>Imprimir el informe</translation>
     </message>
@@ -1036,6 +1028,29 @@
             <numerusform>%n muestra</numerusform>
             <numerusform>%n muestras</numerusform>
         </translation>
+    </message>
+    <message numerus="yes">
+        <source>Measuring a demo patient on the simulated device: %n visit(s), both ankles, the involved one catching up…</source>
+        <translation>
+            <numerusform>Midiendo un paciente de demostración en el dispositivo simulado: %n visita, ambos tobillos, el afectado recuperándose…</numerusform>
+            <numerusform>Midiendo un paciente de demostración en el dispositivo simulado: %n visitas, ambos tobillos, el afectado recuperándose…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The demo visits could not be made: %1</source>
+        <translation>No se pudieron crear las visitas de demostración: %1</translation>
+    </message>
+    <message>
+        <source>Demo visits: %1 % measured</source>
+        <translation>Visitas de demostración: %1 % medido</translation>
+    </message>
+    <message>
+        <source>The session has no stored result: analyse it first.</source>
+        <translation>La sesión no tiene ningún resultado guardado: analícela primero.</translation>
+    </message>
+    <message>
+        <source>Export the progress report as PDF</source>
+        <translation>Exportar el informe de evolución en PDF</translation>
     </message>
 </context>
 <context>
@@ -2035,6 +2050,22 @@
         <source>Print the session report, with a preview</source>
         <translation>Imprimir el informe de la sesión, con vista previa</translation>
     </message>
+    <message>
+        <source>Progress</source>
+        <translation>Evolución</translation>
+    </message>
+    <message>
+        <source>Pro&amp;gress</source>
+        <translation>E&amp;volución</translation>
+    </message>
+    <message>
+        <source>Ctrl+5</source>
+        <translation>Ctrl+5</translation>
+    </message>
+    <message>
+        <source>The patient&apos;s results over visits, both sides</source>
+        <translation>Los resultados del paciente a lo largo de las visitas, ambos lados</translation>
+    </message>
 </context>
 <context>
     <name>turmell::ui::ManifoldChart</name>
@@ -2310,6 +2341,177 @@
     </message>
 </context>
 <context>
+    <name>turmell::ui::ProgressChart</name>
+    <message>
+        <source>%1, %2: %3° ± %4°</source>
+        <translation>%1, %2: %3° ± %4°</translation>
+    </message>
+    <message>
+        <source>changed beyond measurement error since the previous visit</source>
+        <translation>cambio más allá del error de medida desde la visita anterior</translation>
+    </message>
+</context>
+<context>
+    <name>turmell::ui::ProgressView</name>
+    <message>
+        <source>&lt;span style=&quot;color:%1&quot;&gt;●&lt;/span&gt; right ankle &amp;nbsp; &lt;span style=&quot;color:%2&quot;&gt;●&lt;/span&gt; left ankle &amp;nbsp; bars: 95 % interval &amp;nbsp; &lt;span style=&quot;color:%3&quot;&gt;◯&lt;/span&gt; changed beyond measurement error since the previous visit &amp;nbsp; - - - reference value</source>
+        <translation>&lt;span style=&quot;color:%1&quot;&gt;●&lt;/span&gt; tobillo derecho &amp;nbsp; &lt;span style=&quot;color:%2&quot;&gt;●&lt;/span&gt; tobillo izquierdo &amp;nbsp; barras: intervalo del 95 % &amp;nbsp; &lt;span style=&quot;color:%3&quot;&gt;◯&lt;/span&gt; cambio más allá del error de medida desde la visita anterior &amp;nbsp; - - - valor de referencia</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Changes between visits&lt;/b&gt; of the</source>
+        <translation>&lt;b&gt;Cambios entre visitas&lt;/b&gt; del</translation>
+    </message>
+    <message>
+        <source>right ankle</source>
+        <translation>tobillo derecho</translation>
+    </message>
+    <message>
+        <source>left ankle</source>
+        <translation>tobillo izquierdo</translation>
+    </message>
+    <message>
+        <source>Progress &amp;report of this side…</source>
+        <translation>&amp;Informe de evolución de este lado…</translation>
+    </message>
+    <message>
+        <source>A PDF with every visit of the chosen side</source>
+        <translation>Un PDF con todas las visitas del lado elegido</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Magnitud</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>Desde</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>Hasta</translation>
+    </message>
+    <message>
+        <source>Change (°)</source>
+        <translation>Cambio (°)</translation>
+    </message>
+    <message>
+        <source>± 95 %</source>
+        <translation>± 95 %</translation>
+    </message>
+    <message>
+        <source>Beyond measurement error</source>
+        <translation>Más allá del error de medida</translation>
+    </message>
+    <message>
+        <source>Day</source>
+        <translation>Día</translation>
+    </message>
+    <message>
+        <source>Left (°)</source>
+        <translation>Izquierdo (°)</translation>
+    </message>
+    <message>
+        <source>Right (°)</source>
+        <translation>Derecho (°)</translation>
+    </message>
+    <message>
+        <source>Left − right (°)</source>
+        <translation>Izquierdo − derecho (°)</translation>
+    </message>
+    <message>
+        <source>LSI (%)</source>
+        <translation>Índice de simetría (%)</translation>
+    </message>
+    <message>
+        <source>Progress</source>
+        <translation>Evolución</translation>
+    </message>
+    <message>
+        <source>Choose a patient to see their results over visits.</source>
+        <translation>Elija un paciente para ver sus resultados a lo largo de las visitas.</translation>
+    </message>
+    <message>
+        <source>Progress — %1</source>
+        <translation>Evolución — %1</translation>
+    </message>
+    <message>
+        <source>No analysed session of this patient yet: the progress shows once a session has a stored result.</source>
+        <translation>Este paciente aún no tiene ninguna sesión analizada: la evolución aparece cuando una sesión tiene un resultado guardado.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n analysed visit(s) of the right ankle</source>
+        <translation>
+            <numerusform>%n visita analizada del tobillo derecho</numerusform>
+            <numerusform>%n visitas analizadas del tobillo derecho</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n of the left</source>
+        <translation>
+            <numerusform>%n del izquierdo</numerusform>
+            <numerusform>%n del izquierdo</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>involved side: %1</source>
+        <translation>lado afectado: %1</translation>
+    </message>
+    <message>
+        <source>Each session&apos;s newest result counts; left ankles are read in the right-ankle convention, so the two sides compare directly.</source>
+        <translation>Cuenta el resultado más reciente de cada sesión; los tobillos izquierdos se leen en la convención del tobillo derecho, así que los dos lados se comparan directamente.</translation>
+    </message>
+    <message>
+        <source>%1 (first)</source>
+        <translation>%1 (primera)</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>sí</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>no</translation>
+    </message>
+    <message>
+        <source>not known (no interval)</source>
+        <translation>desconocido (sin intervalo)</translation>
+    </message>
+    <message>
+        <source>not judged (no repeatability known)</source>
+        <translation>no valorado (repetibilidad desconocida)</translation>
+    </message>
+    <message numerus="yes">
+        <source>The %1 has %n analysed visit(s): changes show from the second visit on.</source>
+        <translation>
+            <numerusform>El %1 tiene %n visita analizada: los cambios aparecen a partir de la segunda visita.</numerusform>
+            <numerusform>El %1 tiene %n visitas analizadas: los cambios aparecen a partir de la segunda visita.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>A change is beyond measurement error when its 95 % interval excludes zero with a between-visit repeatability of %1° (σ per visit) added for the ROM values. That figure is borrowed from goniometry (Konor et al. 2012): the Turmell-Meter has no test-retest study of its own yet.</source>
+        <translation>Un cambio está más allá del error de medida cuando su intervalo del 95 % excluye el cero tras añadir, para los rangos articulares, una repetibilidad entre visitas de %1° (σ por visita). Esa cifra se toma de la goniometría (Konor et al. 2012): el Turmell-Meter aún no tiene un estudio test-retest propio.</translation>
+    </message>
+    <message>
+        <source>A change is beyond measurement error when its 95 % interval excludes zero; no between-visit repeatability is added.</source>
+        <translation>Un cambio está más allá del error de medida cuando su intervalo del 95 % excluye el cero; no se añade repetibilidad entre visitas.</translation>
+    </message>
+    <message>
+        <source>For the axis angles no between-visit repeatability is known: their intervals hold the fits&apos; own uncertainty only, and are not flagged.</source>
+        <translation>Para los ángulos de los ejes no se conoce la repetibilidad entre visitas: sus intervalos solo recogen la incertidumbre del propio ajuste, y no se señalan.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Left against right&lt;/b&gt; on each day both ankles were measured. LSI: involved (%1) / uninvolved × 100; below %2 % is shown in red (the usual return-to-sport threshold, set for the knee).</source>
+        <translation>&lt;b&gt;Izquierdo frente a derecho&lt;/b&gt; cada día en que se midieron ambos tobillos. Índice de simetría: afectado (%1) / no afectado × 100; por debajo del %2 % se muestra en rojo (el umbral habitual de vuelta al deporte, fijado para la rodilla).</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Left against right&lt;/b&gt; on each day both ankles were measured. No LSI: the patient&apos;s record names no involved side.</source>
+        <translation>&lt;b&gt;Izquierdo frente a derecho&lt;/b&gt; cada día en que se midieron ambos tobillos. Sin índice de simetría: la ficha del paciente no indica el lado afectado.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Left against right&lt;/b&gt;: no day with both ankles measured yet.</source>
+        <translation>&lt;b&gt;Izquierdo frente a derecho&lt;/b&gt;: aún no hay ningún día con ambos tobillos medidos.</translation>
+    </message>
+</context>
+<context>
     <name>turmell::ui::RegistrationWizard</name>
     <message>
         <source>Anatomical registration</source>
@@ -2517,6 +2719,26 @@
     <message>
         <source>&lt;p&gt;No report yet: analyse the session first.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Aún no hay informe: analice primero la sesión.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>This session</source>
+        <translation>Esta sesión</translation>
+    </message>
+    <message>
+        <source>Progress: every visit of this side</source>
+        <translation>Evolución: todas las visitas de este lado</translation>
+    </message>
+    <message>
+        <source>The session&apos;s report, or the progress report of every analysed visit of this session&apos;s ankle</source>
+        <translation>El informe de la sesión, o el informe de evolución de todas las visitas analizadas del tobillo de esta sesión</translation>
+    </message>
+    <message>
+        <source>Re&amp;port of:</source>
+        <translation>In&amp;forme de:</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;No progress report yet: this side has no analysed visit.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Aún no hay informe de evolución: este lado no tiene ninguna visita analizada.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -2825,6 +3047,14 @@
         <source>axis angles: Isman &amp; Inman 1969, means only (no spread published)</source>
         <translation>ángulos de los ejes: Isman e Inman 1969, solo medias (no se publicó la dispersión)</translation>
     </message>
+    <message>
+        <source>Against the reference</source>
+        <translation>Frente a la referencia</translation>
+    </message>
+    <message>
+        <source>ROM: bar with its 95 % interval, green line at the normal value. Axis angles: point with its 95 % interval, green line at the published mean (means only: no normal band is published).</source>
+        <translation>Rango articular: barra con su intervalo del 95 %, línea verde en el valor normal. Ángulos de los ejes: punto con su intervalo del 95 %, línea verde en la media publicada (solo medias: no se ha publicado una banda normal).</translation>
+    </message>
 </context>
 <context>
     <name>turmell::ui::Scene3DWidget</name>
@@ -2906,6 +3136,18 @@
     <message>
         <source>Database</source>
         <translation>Base de datos</translation>
+    </message>
+    <message>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source>σ per visit added to a ROM change before it is called beyond measurement error (0: none). The default 2.8° is borrowed from goniometry (Konor et al. 2012) until the Turmell-Meter has a test-retest study of its own.</source>
+        <translation>σ por visita que se añade a un cambio del rango articular antes de considerarlo más allá del error de medida (0: ninguna). El valor por defecto de 2,8° se toma de la goniometría (Konor et al. 2012) hasta que el Turmell-Meter tenga un estudio test-retest propio.</translation>
+    </message>
+    <message>
+        <source>Between-visit &amp;repeatability of ROM:</source>
+        <translation>&amp;Repetibilidad entre visitas del rango articular:</translation>
     </message>
 </context>
 <context>
