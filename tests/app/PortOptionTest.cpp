@@ -65,6 +65,12 @@ TEST(PortOption, RefusesUnusableCombinationsWithOneLineAndExit2) {
       {{QStringLiteral("--port"), QStringLiteral(" ")}, QStringLiteral("serial port path")},
       {{QStringLiteral("--port"), dir.filePath(QStringLiteral("tty")), QStringLiteral("--demo")},
        QStringLiteral("--demo")},
+      // The demo's visits (the Progress view's demo): with --demo only, 1 to 12.
+      {{QStringLiteral("--visits"), QStringLiteral("3")}, QStringLiteral("--visits needs --demo")},
+      {{QStringLiteral("--demo"), QStringLiteral("--visits"), QStringLiteral("13")},
+       QStringLiteral("--visits 13")},
+      {{QStringLiteral("--demo"), QStringLiteral("--visits"), QStringLiteral("many")},
+       QStringLiteral("--visits many")},
   };
   for (const auto& c : cases) {
     const GuiRun r = runGui(QStringList(c.args) << QStringLiteral("--database") << db);

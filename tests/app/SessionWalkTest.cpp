@@ -60,6 +60,7 @@
 #include "turmell/ui/NoticeBar.h"
 #include "turmell/ui/PatientDialog.h"
 #include "turmell/ui/PatientPanel.h"
+#include "turmell/ui/ProgressView.h"
 #include "turmell/ui/RegistrationWizard.h"
 #include "turmell/ui/ReportView.h"
 #include "turmell/ui/ResultsView.h"
@@ -487,6 +488,15 @@ TEST_F(SessionWalk, NewPatientToBothAnklesAnalysedReportedAndReopened) {
   EXPECT_TRUE(m_window->resultsView()->symmetryText().contains(QStringLiteral("%")))
       << m_window->resultsView()->symmetryText().toStdString();
   screenshot(*m_window, QStringLiteral("11-left-results"));
+
+  // The patient's progress: one visit of each ankle on the same day, left against right.
+  ASSERT_NO_FATAL_FAILURE(trigger(ui::MainWindow::Action::ShowProgress));
+  const ui::ProgressViewState& progress = m_window->progressView()->progress();
+  EXPECT_EQ(progress.rightVisits, 1);
+  EXPECT_EQ(progress.leftVisits, 1);
+  EXPECT_TRUE(progress.changes.empty());  // one visit each: nothing to compare yet
+  EXPECT_EQ(progress.symmetry.size(), 8u);
+  screenshot(*m_window, QStringLiteral("12-progress"));
 
   auto r = records();
   EXPECT_EQ(r->resultsOfSession(stored.rightSession).size(), 1u);  // reopening stored nothing
