@@ -11,12 +11,14 @@
 namespace turmell::ui {
 namespace {
 
-TEST(MainWindow, OpensWithTheFourViewsAndNoPatient) {
+TEST(MainWindow, OpensWithTheFiveViewsAndNoPatient) {
   MainWindow window;
   window.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
   EXPECT_TRUE(window.windowTitle().startsWith(QStringLiteral("Turmell")));
-  EXPECT_EQ(window.workspace()->count(), 4);
+  ASSERT_EQ(window.workspace()->count(), 5);  // Live, Capture, Results, Report, Progress
+  EXPECT_EQ(window.workspace()->tabText(static_cast<int>(MainWindow::View::Progress)),
+            QStringLiteral("Progress"));
   EXPECT_EQ(window.banner()->patientText(), QStringLiteral("No patient selected"));
   EXPECT_EQ(window.banner()->linkText(), QStringLiteral("Disconnected"));
 }
@@ -68,6 +70,8 @@ TEST(MainWindow, ShortcutsSwitchTheWorkspaceView) {
   EXPECT_EQ(window.currentView(), MainWindow::View::Capture);
   window.action(MainWindow::Action::ShowReport)->trigger();
   EXPECT_EQ(window.currentView(), MainWindow::View::Report);
+  QTest::keyClick(&window, Qt::Key_5, Qt::ControlModifier);
+  EXPECT_EQ(window.currentView(), MainWindow::View::Progress);
 }
 
 TEST(MainWindow, ToolbarActionsEmitTheirRequests) {
