@@ -3009,7 +3009,7 @@
     </message>
     <message>
         <source>Range of motion</source>
-        <translation>Rango de movimiento</translation>
+        <translation>Rango articular</translation>
     </message>
     <message>
         <source>Axis angles</source>
@@ -3029,7 +3029,7 @@
     </message>
     <message>
         <source>&lt;b&gt;Range of motion as fitted&lt;/b&gt; (in the senses of the fitted axes)</source>
-        <translation>&lt;b&gt;Rango de movimiento del ajuste&lt;/b&gt; (en los sentidos de los ejes ajustados)</translation>
+        <translation>&lt;b&gt;Rango articular del ajuste&lt;/b&gt; (en los sentidos de los ejes ajustados)</translation>
     </message>
     <message>
         <source>References:</source>

@@ -34,6 +34,7 @@
 #include "turmell/ui/AppSettings.h"
 #include "turmell/ui/MainWindow.h"
 #include "turmell/ui/NoticeBar.h"
+#include "turmell/ui/NumberFormat.h"
 #include "turmell/ui/PatientPanel.h"
 #include "turmell/ui/ProgressView.h"
 #include "turmell/ui/ReportView.h"
@@ -91,10 +92,12 @@ QString pdfText(const QString& pdf) {
   return QString::fromUtf8(p.readAllStandardOutput());
 }
 
+// As the view writes a visit's day: the locale's short format with a four-digit year.
 QString shortDate(int month) {
-  return QLocale().toString(
-      QDateTime(QDate(2026, month, 10), QTime(10, 0), Qt::UTC).toLocalTime().date(),
-      QLocale::ShortFormat);
+  const QDate day = QDateTime(QDate(2026, month, 10), QTime(10, 0), Qt::UTC).toLocalTime().date();
+  const QString text = ui::formatDate(day);
+  EXPECT_TRUE(text.contains(QStringLiteral("2026"))) << text.toStdString();
+  return text;
 }
 
 class ProgressViewTest : public ::testing::Test {
@@ -229,7 +232,7 @@ TEST_F(ProgressViewTest, ShowsEveryVisitOfBothSidesWithTheChangesBeyondError) {
   // Left against right on the two days both were measured, eight quantities each.
   QTableWidget* sym = symmetry();
   ASSERT_TRUE(sym);
-  const QString janDay = QLocale().toString(QDate(2026, 1, 10), QLocale::ShortFormat);
+  const QString janDay = ui::formatDate(QDate(2026, 1, 10));
   EXPECT_EQ(sym->rowCount(), 16);
   const int j = findRow(sym, {janDay, QStringLiteral("Dorsiflexion")});
   ASSERT_GE(j, 0);

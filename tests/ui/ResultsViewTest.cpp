@@ -221,6 +221,15 @@ TEST(NumberFormat, RoundsToZeroWithoutASign) {
   EXPECT_EQ(formatNumber(std::nan(""), 1, en), QStringLiteral("—"));
 }
 
+TEST(NumberFormat, DatesKeepTheirCentury) {
+  const QLocale es(QLocale::Spanish, QLocale::Spain);
+  const QLocale us(QLocale::English, QLocale::UnitedStates);
+  EXPECT_EQ(formatDate(QDate(2026, 11, 8), es), QStringLiteral("8/11/2026"));
+  EXPECT_EQ(formatDate(QDate(1926, 11, 8), es), QStringLiteral("8/11/1926"));
+  EXPECT_EQ(formatDate(QDate(2026, 11, 8), us), QStringLiteral("11/8/2026"));
+  EXPECT_TRUE(formatDate(QDate()).isEmpty());
+}
+
 // Runs with the process's time zone set to `tz` (POSIX TZ), then restores it.
 class TimeZone {
  public:

@@ -70,9 +70,7 @@ QString number(std::optional<double> v, int decimals = 1) {
   return v ? formatNumber(*v, decimals) : QStringLiteral("—");
 }
 
-QString localDate(const QDateTime& when) {
-  return QLocale().toString(when.toLocalTime().date(), QLocale::ShortFormat);
-}
+QString localDate(const QDateTime& when) { return formatDate(when.toLocalTime().date()); }
 
 }  // namespace
 
@@ -509,7 +507,7 @@ void ProgressView::showSymmetry() {
   for (const ProgressSymmetry& s : m_state.symmetry) {
     const int row = m_symmetry->rowCount();
     m_symmetry->insertRow(row);
-    m_symmetry->setItem(row, 0, item(QLocale().toString(s.date, QLocale::ShortFormat)));
+    m_symmetry->setItem(row, 0, item(formatDate(s.date)));
     m_symmetry->setItem(row, 1, item(ResultsView::clinicalName(s.key)));
     m_symmetry->setItem(row, 2, item(number(s.left_deg)));
     m_symmetry->setItem(row, 3, item(number(s.right_deg)));

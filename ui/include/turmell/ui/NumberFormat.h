@@ -26,6 +26,16 @@ inline QString formatLocalDateTime(const QDateTime& when, const QLocale& locale 
   return locale.toString(when.toLocalTime(), QLocale::ShortFormat);
 }
 
+// A day in the locale's short format with a four-digit year (the Spanish short format's "26"
+// could be any century on a patient's record); empty for an invalid date.
+inline QString formatDate(const QDate& day, const QLocale& locale = QLocale()) {
+  if (!day.isValid()) return {};
+  QString format = locale.dateFormat(QLocale::ShortFormat);
+  if (!format.contains(QLatin1String("yyyy")))
+    format.replace(QLatin1String("yy"), QLatin1String("yyyy"));
+  return locale.toString(day, format);
+}
+
 // The tick spacing of an axis spanning `span` with about `targetTicks` intervals: 1, 2 or 5
 // times a power of ten, the smallest such step that needs at most `targetTicks` intervals.
 inline double niceTickStep(double span, int targetTicks) {
