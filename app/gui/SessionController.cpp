@@ -455,13 +455,14 @@ void SessionController::showStoredResult(qint64 id) {
   // a worker. The poses are read here, on the thread that owns the connection.
   ui::ResultsView* view = m_window.resultsView();
   ui::AnalysisResult shown = toUi(*result);
-  shown.clinical = clinicalFor(*result);
+  const std::optional<storage::Result> other = otherSideResult();
+  shown.clinical = clinicalFor(*result, other);
   view->setResult(shown);
   std::vector<ui::ResultHistoryEntry> history;
   for (const storage::Result& r : m_workspace->results)
     history.push_back({r.id, r.computedAt, r.softwareVersion, r.method});
   view->setHistory(history, id);
-  showOtherSide();
+  showOtherSide(other);
   m_window.reportView()->setExportEnabled(true);
   if (id == m_workspace->newestResult()->id) showReportPreview();
   session::SessionInput input = session::readSessionInput(*m_records, m_workspace->session.id);
@@ -485,9 +486,10 @@ void SessionController::showStoredResult(qint64 id) {
 void SessionController::applyPrepared(const PreparedResult& prepared) {
   ui::ResultsView* view = m_window.resultsView();
   ui::AnalysisResult shown = prepared.shown;
+  const std::optional<storage::Result> other = otherSideResult();
   if (m_workspace) {
     for (const storage::Result& r : m_workspace->results)
-      if (r.id == shown.resultId) shown.clinical = clinicalFor(r);
+      if (r.id == shown.resultId) shown.clinical = clinicalFor(r, other);
   }
   view->setResult(shown);
   view->chart()->clearPicks();
@@ -506,7 +508,7 @@ void SessionController::applyPrepared(const PreparedResult& prepared) {
   }
   QMetaObject::invokeMethod(m_worker,
                             [w = m_worker, mmp, mlp, tc, st] { w->setOverlay(mmp, mlp, tc, st); });
-  showOtherSide();
+  showOtherSide(other);
   emit resultShown(prepared.shown.resultId);
 }
 
@@ -522,15 +524,14 @@ std::optional<storage::Result> SessionController::otherSideResult() const {
   return other;
 }
 
-ui::ClinicalView SessionController::clinicalFor(const storage::Result& result) const {
-  return clinicalView(result, m_workspace->session.side, otherSideResult(),
-                      m_workspace->patient.involvedSide);
+ui::ClinicalView SessionController::clinicalFor(const storage::Result& result,
+                                                const std::optional<storage::Result>& other) const {
+  return clinicalView(result, m_workspace->session.side, other, m_workspace->patient.involvedSide);
 }
 
-void SessionController::showOtherSide() {
+void SessionController::showOtherSide(const std::optional<storage::Result>& other) {
   // Left/right: the newest result of the patient's sessions of the other ankle.
   if (!m_records || !m_workspace || !m_window.resultsView()->hasResult()) return;
-  const std::optional<storage::Result> other = otherSideResult();
   std::optional<ui::AnalysisResult> otherShown;
   if (other) {
     otherShown = toUi(*other);
@@ -601,23 +602,17 @@ void SessionController::loadCalibrationInUse(bool connecting) {
   m_calibration.deviceSerial = serial;
   if (m_records) {
     const QDateTime now = QDateTime::currentDateTimeUtc();
-    m_calibration =
-        session::findCalibrationInUse(*m_records, serial, now, m_settings.calibrationMaxAgeDays);
+    // Nothing connected: the serial is the profile's, the device expected here.
+    const bool connected =
+        !m_deviceSerial.isEmpty() || m_linkStatus.kind != ui::LinkKind::Disconnected;
+    m_calibration = session::findCalibrationInUse(*m_records, serial, now,
+                                                  m_settings.calibrationMaxAgeDays, connected);
     if (!m_calibration.usable() && m_demo && connecting &&
         m_lastConnection.kind == ui::LinkKind::Simulated) {
       storeDemoCalibration(serial);
       m_calibration =
           session::findCalibrationInUse(*m_records, serial, now, m_settings.calibrationMaxAgeDays);
     }
-  }
-  if (m_calibration.calibration && m_calibration.warning.otherDevice && m_deviceSerial.isEmpty() &&
-      m_linkStatus.kind == ui::LinkKind::Disconnected &&
-      session::isSimulatedSerial(m_calibration.calibrationSerial)) {
-    // Nothing is connected and the only calibration is the simulated device's: it says nothing
-    // about the device this computer expects (the profile's serial). No "calibrate this device"
-    // warning and no borrowed calibration until a device announces itself (then this runs
-    // again). A real other device's calibration is still warned about at start.
-    m_calibration.calibration.reset();
   }
   QString problem;
   std::optional<device::DeviceProfile> profile =

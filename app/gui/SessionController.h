@@ -143,11 +143,13 @@ class SessionController : public QObject {
   // Prepares stored result `id` of the workspace on a worker and shows it.
   void showStoredResult(qint64 id);
   void applyPrepared(const PreparedResult& prepared);
-  void showOtherSide();
-  // The newest result of the patient's other ankle (none: not measured), and a stored result of
-  // the session on screen as a clinician reads it (with the symmetry index against that one).
+  // The newest result of the patient's other ankle (none: not measured), read once per shown
+  // result; a stored result of the session on screen as a clinician reads it (with the symmetry
+  // index against `other`); and `other` in the left/right table.
   std::optional<storage::Result> otherSideResult() const;
-  ui::ClinicalView clinicalFor(const storage::Result& result) const;
+  ui::ClinicalView clinicalFor(const storage::Result& result,
+                               const std::optional<storage::Result>& other) const;
+  void showOtherSide(const std::optional<storage::Result>& other);
   void stopCapture();
   std::vector<ui::CaptureView::Step> planSteps() const;
   QString deviceSerial() const;  // announced, else the profile's
