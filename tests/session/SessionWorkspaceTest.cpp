@@ -117,6 +117,34 @@ TEST_P(SessionWorkspaceTest, TheCalibrationInUseIsTheDevicesNewestElseAnotherDev
   EXPECT_TRUE(c.usable());  // too old is warned about, still the one in use
 }
 
+// Nothing connected (the GUI at start, asking for the profile's device): a real other device's
+// calibration is still warned about; the simulated device's says nothing about a real device
+// and is not found; once connected it is found and warned about again.
+TEST_P(SessionWorkspaceTest, NothingConnectedLeavesOnlyTheSimulatedDevicesCalibrationAside) {
+  auto db = openOrFail();
+  ASSERT_TRUE(db);
+  storage::ClinicalRecords records(*db);
+  const QDateTime now = QDateTime::currentDateTimeUtc();
+  storeCalibration(records, QStringLiteral("SIMULATED-1"), 1);
+  CalibrationChoice c = findCalibrationInUse(records, QStringLiteral("TM-1"), now, 30, false);
+  EXPECT_FALSE(c.calibration);
+  EXPECT_FALSE(c.warning.any());
+  c = findCalibrationInUse(records, QStringLiteral("TM-1"), now, 30, true);
+  ASSERT_TRUE(c.calibration);
+  EXPECT_TRUE(c.warning.otherDevice);
+  // The simulated device itself, connected or not, finds its own.
+  EXPECT_TRUE(
+      findCalibrationInUse(records, QStringLiteral("SIMULATED-1"), now, 30, false).usable());
+
+  // A real other device's, older than the simulated one's: that is the one warned about.
+  const qint64 real = storeCalibration(records, QStringLiteral("TM-2"), 2);
+  c = findCalibrationInUse(records, QStringLiteral("TM-1"), now, 30, false);
+  ASSERT_TRUE(c.calibration);
+  EXPECT_EQ(c.calibration->id, real);
+  EXPECT_TRUE(c.warning.otherDevice);
+  EXPECT_FALSE(c.usable());
+}
+
 TEST_P(SessionWorkspaceTest, HoldsTheWholeSessionWithWhoWhatAndWhichCalibration) {
   auto db = openOrFail();
   ASSERT_TRUE(db);

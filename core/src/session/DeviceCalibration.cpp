@@ -15,7 +15,7 @@ bool isSimulatedSerial(const QString& serial) { return serial.startsWith(kSimula
 
 CalibrationChoice findCalibrationInUse(storage::ClinicalRecords& records,
                                        const QString& deviceSerial, const QDateTime& now,
-                                       int maxAgeDays) {
+                                       int maxAgeDays, bool connected) {
   CalibrationChoice choice;
   choice.deviceSerial = deviceSerial;
   const std::vector<storage::Device> devices = records.devices();
@@ -27,6 +27,7 @@ CalibrationChoice findCalibrationInUse(storage::ClinicalRecords& records,
     std::optional<storage::Calibration> c = records.calibrationInUse(d.id);
     if (!c) continue;
     const bool mine = d.serial == deviceSerial;
+    if (!connected && !mine && isSimulatedSerial(d.serial)) continue;
     const bool haveMine = choice.calibration && choice.calibrationSerial == deviceSerial;
     if (mine || (!haveMine &&
                  (!choice.calibration || c->calibratedAt > choice.calibration->calibratedAt))) {

@@ -40,9 +40,12 @@ struct CalibrationChoice {
 // The calibration in use for the device `deviceSerial`: ClinicalRecords::calibrationInUse of
 // that device (its newest); when it has none, the newest calibration of any other device, with
 // the warning that says so. Age checked against `now` and `maxAgeDays` (≤ 0: no age check).
+// With nothing connected (`connected` false; deviceSerial is then the one expected, e.g. the
+// profile's), another device's calibration is still found and warned about, but never the
+// simulated device's: it says nothing about a real device expected here.
 CalibrationChoice findCalibrationInUse(storage::ClinicalRecords& records,
                                        const QString& deviceSerial, const QDateTime& now,
-                                       int maxAgeDays);
+                                       int maxAgeDays, bool connected = true);
 
 // `nominal` with the choice's calibration applied when it is usable; `nominal` itself when there
 // is none. No value, with *problem, when the stored calibration cannot be applied.
