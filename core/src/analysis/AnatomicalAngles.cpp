@@ -125,21 +125,26 @@ std::pair<AngleValue, AngleValue> axisAngles(const Eigen::Vector3d& direction_ba
   return out;
 }
 
+Eigen::Matrix2d intervalDirectionCovariance_rad2(const AxisEstimate& a) {
+  Eigen::Matrix2d cov = a.directionCovariance_rad2;
+  // The bootstrap widened the direction cone: widen the angles by the same ratio.
+  const double cone_deg = radToDeg(radius95(cov));
+  if (a.ciFromBootstrap && std::isfinite(cone_deg) && cone_deg > 0.0 &&
+      a.directionCi95_deg > cone_deg) {
+    const double ratio = a.directionCi95_deg / cone_deg;
+    cov *= ratio * ratio;
+  }
+  return cov;
+}
+
 AnatomicalAngles anatomicalAngles(const FitResult& fit, const AnatomicalOptions& options) {
   AnatomicalAngles out;
   out.frame = options.frame ? AngleFrame::Registration : AngleFrame::Device;
   out.side = options.side;
   auto one = [&](const AxisEstimate& a, bool tc, AngleValue* first, AngleValue* second) {
     if (!a.identifiable) return;  // withheld, like the ROM
-    Eigen::Matrix2d cov = a.directionCovariance_rad2;
-    // The bootstrap widened the direction cone: widen the angles by the same ratio.
-    const double cone_deg = radToDeg(radius95(cov));
-    if (a.ciFromBootstrap && std::isfinite(cone_deg) && cone_deg > 0.0 &&
-        a.directionCi95_deg > cone_deg) {
-      const double ratio = a.directionCi95_deg / cone_deg;
-      cov *= ratio * ratio;
-    }
-    const auto [f, s] = axisAngles(a.line.direction, a.directionTangentBasis, cov, tc, options);
+    const auto [f, s] = axisAngles(a.line.direction, a.directionTangentBasis,
+                                   intervalDirectionCovariance_rad2(a), tc, options);
     *first = f;
     *second = s;
   };

@@ -58,13 +58,7 @@ std::optional<Eigen::Matrix3d> angleCovariance_rad2(const AxisEstimate& a) {
   if (!a.identifiable || !a.directionCovariance_rad2.allFinite() ||
       !a.directionTangentBasis.allFinite())
     return std::nullopt;
-  Eigen::Matrix2d cov = a.directionCovariance_rad2;
-  const double cone_deg = geometry::radToDeg(radius95(cov));
-  if (a.ciFromBootstrap && std::isfinite(cone_deg) && cone_deg > 0.0 &&
-      a.directionCi95_deg > cone_deg) {
-    const double ratio = a.directionCi95_deg / cone_deg;
-    cov *= ratio * ratio;
-  }
+  const Eigen::Matrix2d cov = intervalDirectionCovariance_rad2(a);
   return Eigen::Matrix3d(a.directionTangentBasis * cov * a.directionTangentBasis.transpose());
 }
 

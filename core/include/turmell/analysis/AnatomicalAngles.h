@@ -83,6 +83,11 @@ struct AnatomicalOptions {
 // gives NaN angles, like the ROM.
 AnatomicalAngles anatomicalAngles(const FitResult& fit, const AnatomicalOptions& options = {});
 
+// An axis' direction covariance in its directionTangentBasis (rad²) as the angles' intervals use
+// it: scaled by (directionCi95 / cone)² where the parametric bootstrap widened the direction
+// cone beyond the covariance's (ciFromBootstrap), as it is otherwise.
+Eigen::Matrix2d intervalDirectionCovariance_rad2(const AxisEstimate& axis);
+
 // The same for one axis given directly (base frame) with its tangent covariance: `tc` chooses
 // the TC or the ST parametrisation. Both angles and intervals; intervals NaN if the covariance
 // or basis is not finite.
