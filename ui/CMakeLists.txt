@@ -56,6 +56,7 @@ target_sources(turmell_ui PRIVATE
   src/PatientPanel.cpp
   src/PlatformView.cpp
   src/ProgressView.cpp
+  src/ReadOnlyTable.h
   src/RegistrationWizard.cpp
   src/TipPlacementPicture.cpp
   src/ReportView.cpp

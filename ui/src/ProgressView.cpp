@@ -19,6 +19,7 @@
 #include <cmath>
 #include <limits>
 
+#include "ReadOnlyTable.h"
 #include "turmell/ui/NumberFormat.h"
 #include "turmell/ui/ResultsView.h"
 #include "turmell/ui/StatusBanner.h"
@@ -37,33 +38,6 @@ constexpr double kSideOffset_px = 4.0;  // left and right of the same day side b
 
 const std::vector<ProgressPoint>& pointsOf(const ProgressSeries& s, Side side) {
   return side == Side::Left ? s.left : s.right;
-}
-
-QTableWidget* makeTable(QWidget* parent, const QStringList& headers) {
-  auto* t = new QTableWidget(parent);
-  t->setColumnCount(static_cast<int>(headers.size()));
-  t->setHorizontalHeaderLabels(headers);
-  t->verticalHeader()->setVisible(false);
-  t->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  t->setSelectionBehavior(QAbstractItemView::SelectRows);
-  t->setWordWrap(false);
-  t->horizontalHeader()->setStretchLastSection(true);
-  t->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  t->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  return t;
-}
-
-// As tall as its rows: the view scrolls as a whole.
-void fitHeight(QTableWidget* t) {
-  int h = t->horizontalHeader()->sizeHint().height();
-  for (int r = 0; r < t->rowCount(); ++r) h += t->rowHeight(r);
-  t->setFixedHeight(h + 2 * t->frameWidth() + 2);
-}
-
-QTableWidgetItem* item(const QString& text) {
-  auto* i = new QTableWidgetItem(text);
-  i->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
-  return i;
 }
 
 QString number(std::optional<double> v, int decimals = 1) {
@@ -364,9 +338,11 @@ ProgressView::ProgressView(QWidget* parent) : QWidget(parent) {
   changesRow->addStretch(1);
   changesRow->addWidget(m_report);
   col->addLayout(changesRow);
-  m_changes = makeTable(content, {tr("Quantity"), tr("From"), tr("To"), tr("Change (°)"),
-                                  tr("± 95 %"), tr("Beyond measurement error")});
+  m_changes = makeReadOnlyTable(content, {tr("Quantity"), tr("From"), tr("To"), tr("Change (°)"),
+                                          tr("± 95 %"), tr("Beyond measurement error")});
   m_changes->setObjectName(QStringLiteral("progressChanges"));
+  m_changes->verticalHeader()->setVisible(false);
+  m_changes->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   col->addWidget(m_changes);
   m_changesNote = new QLabel(content);
   m_changesNote->setObjectName(QStringLiteral("progressRepeatability"));
@@ -376,9 +352,11 @@ ProgressView::ProgressView(QWidget* parent) : QWidget(parent) {
   m_symmetryHeading = new QLabel(content);
   m_symmetryHeading->setWordWrap(true);
   col->addWidget(m_symmetryHeading);
-  m_symmetry = makeTable(content, {tr("Day"), tr("Quantity"), tr("Left (°)"), tr("Right (°)"),
-                                   tr("Left − right (°)"), tr("LSI (%)")});
+  m_symmetry = makeReadOnlyTable(content, {tr("Day"), tr("Quantity"), tr("Left (°)"),
+                                           tr("Right (°)"), tr("Left − right (°)"), tr("LSI (%)")});
   m_symmetry->setObjectName(QStringLiteral("progressSymmetry"));
+  m_symmetry->verticalHeader()->setVisible(false);
+  m_symmetry->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   col->addWidget(m_symmetry);
   col->addStretch(1);
   scroll->setWidget(content);
@@ -453,18 +431,19 @@ void ProgressView::showChanges() {
     if (c.side != side) continue;
     const int row = m_changes->rowCount();
     m_changes->insertRow(row);
-    m_changes->setItem(row, 0, item(ResultsView::clinicalName(c.key)));
+    m_changes->setItem(row, 0, readOnlyItem(ResultsView::clinicalName(c.key)));
     m_changes->setItem(
-        row, 1, item(c.sinceFirst ? tr("%1 (first)").arg(localDate(c.from)) : localDate(c.from)));
-    m_changes->setItem(row, 2, item(localDate(c.to)));
+        row, 1,
+        readOnlyItem(c.sinceFirst ? tr("%1 (first)").arg(localDate(c.from)) : localDate(c.from)));
+    m_changes->setItem(row, 2, readOnlyItem(localDate(c.to)));
     m_changes->setItem(row, 3,
-                       item((c.delta_deg > 0.05 ? QStringLiteral("+") : QString()) +
-                            formatNumber(c.delta_deg, 1)));
-    m_changes->setItem(row, 4, item(number(c.ci95_deg)));
+                       readOnlyItem((c.delta_deg > 0.05 ? QStringLiteral("+") : QString()) +
+                                    formatNumber(c.delta_deg, 1)));
+    m_changes->setItem(row, 4, readOnlyItem(number(c.ci95_deg)));
     const QString verdict = c.beyondError ? (*c.beyondError ? tr("yes") : tr("no"))
                             : !c.ci95_deg ? tr("not known (no interval)")
                                           : tr("not judged (no repeatability known)");
-    auto* v = item(verdict);
+    auto* v = readOnlyItem(verdict);
     if (c.beyondError.value_or(false)) {
       QFont f = v->font();
       f.setBold(true);
@@ -499,7 +478,7 @@ void ProgressView::showChanges() {
     m_changesNote->setText(note);
   }
   m_changes->resizeColumnsToContents();
-  fitHeight(m_changes);
+  fitTableHeight(m_changes);
 }
 
 void ProgressView::showSymmetry() {
@@ -507,18 +486,18 @@ void ProgressView::showSymmetry() {
   for (const ProgressSymmetry& s : m_state.symmetry) {
     const int row = m_symmetry->rowCount();
     m_symmetry->insertRow(row);
-    m_symmetry->setItem(row, 0, item(formatDate(s.date)));
-    m_symmetry->setItem(row, 1, item(ResultsView::clinicalName(s.key)));
-    m_symmetry->setItem(row, 2, item(number(s.left_deg)));
-    m_symmetry->setItem(row, 3, item(number(s.right_deg)));
+    m_symmetry->setItem(row, 0, readOnlyItem(formatDate(s.date)));
+    m_symmetry->setItem(row, 1, readOnlyItem(ResultsView::clinicalName(s.key)));
+    m_symmetry->setItem(row, 2, readOnlyItem(number(s.left_deg)));
+    m_symmetry->setItem(row, 3, readOnlyItem(number(s.right_deg)));
     QString diff = number(s.difference_deg);
     if (s.difference_deg && s.differenceCi95_deg)
       diff += QStringLiteral(" ± ") + formatNumber(*s.differenceCi95_deg, 1);
-    m_symmetry->setItem(row, 4, item(diff));
+    m_symmetry->setItem(row, 4, readOnlyItem(diff));
     QString lsi = s.lsi_percent ? formatNumber(*s.lsi_percent, 0) : QStringLiteral("—");
     if (s.lsi_percent && s.lsiCi95_percent)
       lsi += QStringLiteral(" ± ") + formatNumber(*s.lsiCi95_percent, 0);
-    auto* l = item(lsi);
+    auto* l = readOnlyItem(lsi);
     if (s.belowThreshold) l->setForeground(kFlagColour);
     m_symmetry->setItem(row, 5, l);
   }
@@ -541,7 +520,7 @@ void ProgressView::showSymmetry() {
         tr("<b>Left against right</b>: no day with both ankles measured yet."));
   }
   m_symmetry->resizeColumnsToContents();
-  fitHeight(m_symmetry);
+  fitTableHeight(m_symmetry);
 }
 
 }  // namespace turmell::ui

@@ -19,6 +19,7 @@
 #include <limits>
 
 #include "ClinicalBarDelegate.h"
+#include "ReadOnlyTable.h"
 #include "turmell/ui/ManifoldChart.h"
 #include "turmell/ui/ManifoldSurfaceView.h"
 #include "turmell/ui/NumberFormat.h"
@@ -32,34 +33,6 @@ QString vec(const Eigen::Vector3d& v, int decimals) {
   return QStringLiteral("(%1, %2, %3)")
       .arg(formatNumber(v.x(), decimals), formatNumber(v.y(), decimals),
            formatNumber(v.z(), decimals));
-}
-
-// A table as tall as its rows: the results column scrolls as a whole instead of each table
-// scrolling inside a strip.
-void fitHeight(QTableWidget* t) {
-  int h = t->horizontalHeader()->isHidden() ? 0 : t->horizontalHeader()->sizeHint().height();
-  for (int r = 0; r < t->rowCount(); ++r) h += t->rowHeight(r);
-  t->setFixedHeight(h + 2 * t->frameWidth() + 2);
-}
-
-QTableWidget* makeTable(QWidget* parent, const QStringList& headers) {
-  auto* t = new QTableWidget(parent);
-  t->setColumnCount(static_cast<int>(headers.size()));
-  t->setHorizontalHeaderLabels(headers);
-  t->verticalHeader()->setVisible(true);
-  t->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  t->setSelectionBehavior(QAbstractItemView::SelectRows);
-  t->setWordWrap(false);
-  t->horizontalHeader()->setStretchLastSection(true);
-  t->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  t->setSizeAdjustPolicy(QAbstractScrollArea::AdjustIgnored);
-  return t;
-}
-
-QTableWidgetItem* item(const QString& text) {
-  auto* i = new QTableWidgetItem(text);
-  i->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
-  return i;
 }
 
 QString methodName(const QString& method) {
@@ -131,8 +104,8 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   m_clinicalLabel = new QLabel(left);
   m_clinicalLabel->setWordWrap(true);
   col->addWidget(m_clinicalLabel);
-  m_clinical = makeTable(left, {tr("Quantity"), tr("Value (°)"), tr("± 95 %"), tr("Reference"),
-                                tr("Against the reference")});
+  m_clinical = makeReadOnlyTable(left, {tr("Quantity"), tr("Value (°)"), tr("± 95 %"),
+                                        tr("Reference"), tr("Against the reference")});
   m_clinical->setItemDelegateForColumn(4, new ClinicalBarDelegate(m_clinical));
   // Every column in sight at any width of the pane: the names give way (elided, whole in the
   // tooltip), the numbers and the picture keep their width.
@@ -176,7 +149,7 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   auto* axesLabel =
       new QLabel(tr("<b>Axes</b> (base frame, mm; sagittal point on y = 0)"), m_technical);
   technical->addWidget(axesLabel);
-  m_axes = makeTable(m_technical, {});
+  m_axes = makeReadOnlyTable(m_technical, {});
   m_axes->horizontalHeader()->setStretchLastSection(false);
   m_axes->setObjectName(QStringLiteral("axesTable"));
   technical->addWidget(m_axes);
@@ -184,7 +157,7 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
   // not the clinical ones (the clinical summary above has those).
   technical->addWidget(new QLabel(
       tr("<b>Range of motion as fitted</b> (in the senses of the fitted axes)"), m_technical));
-  m_rom = makeTable(m_technical, {tr("Movement"), tr("Range (°)"), tr("± 95 %")});
+  m_rom = makeReadOnlyTable(m_technical, {tr("Movement"), tr("Range (°)"), tr("± 95 %")});
   m_rom->setObjectName(QStringLiteral("romTable"));
   technical->addWidget(m_rom);
   col->addWidget(m_technical);
@@ -193,14 +166,14 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
 
   m_methodsLabel = new QLabel(left);
   col->addWidget(m_methodsLabel);
-  m_methods = makeTable(left, {});
+  m_methods = makeReadOnlyTable(left, {});
   m_methods->setObjectName(QStringLiteral("methodsTable"));
   m_methods->verticalHeader()->setVisible(false);
   col->addWidget(m_methods);
 
   m_sidesLabel = new QLabel(tr("<b>Left / right</b>"), left);
   col->addWidget(m_sidesLabel);
-  m_sides = makeTable(left, {tr("Quantity"), tr("Left"), tr("Right"), tr("Right − left")});
+  m_sides = makeReadOnlyTable(left, {tr("Quantity"), tr("Left"), tr("Right"), tr("Right − left")});
   m_sides->setObjectName(QStringLiteral("sidesTable"));
   col->addWidget(m_sides);
   col->addStretch(1);
@@ -371,7 +344,7 @@ void ResultsView::fillClinical() {
     if ((l.rangeOfMotion && !romHeading) || (!l.rangeOfMotion && !angleHeading)) {
       const int row = m_clinical->rowCount();
       m_clinical->insertRow(row);
-      auto* heading = item(l.rangeOfMotion ? tr("Range of motion") : tr("Axis angles"));
+      auto* heading = readOnlyItem(l.rangeOfMotion ? tr("Range of motion") : tr("Axis angles"));
       QFont f = heading->font();
       f.setBold(true);
       heading->setFont(f);
@@ -381,11 +354,12 @@ void ResultsView::fillClinical() {
     const int row = m_clinical->rowCount();
     m_clinical->insertRow(row);
     const QString name = l.name.isEmpty() ? clinicalName(l.key) : l.name;
-    QTableWidgetItem* nameItem = item(QStringLiteral("  ") + name);
+    QTableWidgetItem* nameItem = readOnlyItem(QStringLiteral("  ") + name);
     nameItem->setToolTip(name);
     m_clinical->setItem(row, 0, nameItem);
-    m_clinical->setItem(row, 1, item(l.value_deg ? formatNumber(*l.value_deg, 1) : tr("—")));
-    m_clinical->setItem(row, 2, item(l.ci95_deg ? formatNumber(*l.ci95_deg, 1) : tr("—")));
+    m_clinical->setItem(row, 1,
+                        readOnlyItem(l.value_deg ? formatNumber(*l.value_deg, 1) : tr("—")));
+    m_clinical->setItem(row, 2, readOnlyItem(l.ci95_deg ? formatNumber(*l.ci95_deg, 1) : tr("—")));
     QString reference = tr("—");
     if (l.reference_deg) {
       reference = formatNumber(*l.reference_deg, 0) + QStringLiteral("°");
@@ -394,10 +368,10 @@ void ResultsView::fillClinical() {
         reference +=
             QStringLiteral(" (%1 %)").arg(formatNumber(100.0 * *l.value_deg / *l.reference_deg, 0));
     }
-    QTableWidgetItem* ref = item(reference);
+    QTableWidgetItem* ref = readOnlyItem(reference);
     ref->setToolTip(l.referenceSource);
     m_clinical->setItem(row, 3, ref);
-    QTableWidgetItem* bar = item(QString());
+    QTableWidgetItem* bar = readOnlyItem(QString());
     bar->setData(ClinicalBarDelegate::RangeOfMotionRole, l.rangeOfMotion);
     if (l.value_deg) bar->setData(ClinicalBarDelegate::ValueRole, *l.value_deg);
     if (l.ci95_deg) bar->setData(ClinicalBarDelegate::Ci95Role, *l.ci95_deg);
@@ -407,7 +381,7 @@ void ResultsView::fillClinical() {
     if (!l.referenceSource.isEmpty() && !sources.contains(l.referenceSource))
       sources << l.referenceSource;
   }
-  fitHeight(m_clinical);
+  fitTableHeight(m_clinical);
   if (!sources.isEmpty()) {
     m_sources->setText(QStringLiteral("<small>%1 %2</small>")
                            .arg(tr("References:"), sources.join(QStringLiteral("; "))));
@@ -462,12 +436,12 @@ void ResultsView::fillAxes() {
     h->setToolTip(tr("m = p × ω: with the direction ω, the axis's Plücker coordinates (ω : m)"));
   for (int c = 0; c < static_cast<int>(columns.size()); ++c) {
     const AxisResult& a = *columns[std::size_t(c)].axis;
-    m_axes->setHorizontalHeaderItem(c, item(columns[std::size_t(c)].name));
-    m_axes->setItem(0, c, item(vec(a.direction, 3)));
-    m_axes->setItem(1, c, item(vec(a.sagittalPoint_mm, 1)));
-    m_axes->setItem(2, c, item(tr("%1°").arg(formatNumber(a.directionCi95_deg, 1))));
-    m_axes->setItem(3, c, item(tr("%1 mm").arg(formatNumber(a.pointCi95_mm, 1))));
-    auto* ident = item(a.identifiable ? tr("yes") : tr("NO — not reliable"));
+    m_axes->setHorizontalHeaderItem(c, readOnlyItem(columns[std::size_t(c)].name));
+    m_axes->setItem(0, c, readOnlyItem(vec(a.direction, 3)));
+    m_axes->setItem(1, c, readOnlyItem(vec(a.sagittalPoint_mm, 1)));
+    m_axes->setItem(2, c, readOnlyItem(tr("%1°").arg(formatNumber(a.directionCi95_deg, 1))));
+    m_axes->setItem(3, c, readOnlyItem(tr("%1 mm").arg(formatNumber(a.pointCi95_mm, 1))));
+    auto* ident = readOnlyItem(a.identifiable ? tr("yes") : tr("NO — not reliable"));
     if (!a.identifiable) {
       ident->setToolTip(a.reason);
       ident->setForeground(QColor(0xc6, 0x28, 0x28));
@@ -478,10 +452,10 @@ void ResultsView::fillAxes() {
     m_axes->setItem(4, c, ident);
     // The Plücker coordinates are (ω : m) with ω the direction above; the moment alone keeps
     // the column as narrow as the others (the report prints them the same way).
-    m_axes->setItem(5, c, item(vec(a.plucker.tail<3>(), 1)));
+    m_axes->setItem(5, c, readOnlyItem(vec(a.plucker.tail<3>(), 1)));
   }
   m_axes->resizeColumnsToContents();
-  fitHeight(m_axes);
+  fitTableHeight(m_axes);
 }
 
 void ResultsView::fillMethods() {
@@ -510,10 +484,10 @@ void ResultsView::fillMethods() {
                     const QString& difference) {
     const int row = m_methods->rowCount();
     m_methods->insertRow(row);
-    m_methods->setItem(row, 0, item(name));
-    m_methods->setItem(row, 1, item(first));
-    m_methods->setItem(row, 2, item(second));
-    auto* d = item(difference);
+    m_methods->setItem(row, 0, readOnlyItem(name));
+    m_methods->setItem(row, 1, readOnlyItem(first));
+    m_methods->setItem(row, 2, readOnlyItem(second));
+    auto* d = readOnlyItem(difference);
     d->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
     m_methods->setItem(row, 3, d);
   };
@@ -540,7 +514,7 @@ void ResultsView::fillMethods() {
   scalarRow(tr("Inversion (°)"), a.rom.inversion_deg, b.rom.inversion_deg, 1);
   scalarRow(tr("Eversion (°)"), a.rom.eversion_deg, b.rom.eversion_deg, 1);
   m_methods->resizeColumnsToContents();
-  fitHeight(m_methods);
+  fitTableHeight(m_methods);
 }
 
 void ResultsView::fillRom() {
@@ -555,15 +529,15 @@ void ResultsView::fillRom() {
     const auto& [name, value] = rows[i];
     const int row = m_rom->rowCount();
     m_rom->insertRow(row);
-    m_rom->setItem(row, 0, item(name));
+    m_rom->setItem(row, 0, readOnlyItem(name));
     // The fit withholds (NaN) the ROM about an axis that is not identifiable.
-    m_rom->setItem(row, 1, item(std::isfinite(value) ? formatNumber(value, 1) : tr("—")));
+    m_rom->setItem(row, 1, readOnlyItem(std::isfinite(value) ? formatNumber(value, 1) : tr("—")));
     const auto& ci = r.ci95_deg[i];
-    m_rom->setItem(row, 2, item(ci ? formatNumber(*ci, 1) : tr("—")));
+    m_rom->setItem(row, 2, readOnlyItem(ci ? formatNumber(*ci, 1) : tr("—")));
   }
   m_rom->verticalHeader()->setVisible(false);
   m_rom->resizeColumnsToContents();
-  fitHeight(m_rom);
+  fitTableHeight(m_rom);
 }
 
 void ResultsView::setOtherSide(Side thisSide, const std::optional<AnalysisResult>& other) {
@@ -577,11 +551,11 @@ void ResultsView::setOtherSide(Side thisSide, const std::optional<AnalysisResult
   auto addRow = [&](const QString& name, double a, double b, int decimals) {
     const int row = m_sides->rowCount();
     m_sides->insertRow(row);
-    m_sides->setItem(row, 0, item(name));
+    m_sides->setItem(row, 0, readOnlyItem(name));
     auto text = [&](double v) { return std::isfinite(v) ? formatNumber(v, decimals) : tr("—"); };
-    m_sides->setItem(row, 1, item(text(a)));
-    m_sides->setItem(row, 2, item(text(b)));
-    m_sides->setItem(row, 3, item(text(b - a)));
+    m_sides->setItem(row, 1, readOnlyItem(text(a)));
+    m_sides->setItem(row, 2, readOnlyItem(text(b)));
+    m_sides->setItem(row, 3, readOnlyItem(text(b - a)));
   };
   if (left.clinical && right.clinical &&
       left.clinical->lines.size() == right.clinical->lines.size()) {
@@ -596,7 +570,7 @@ void ResultsView::setOtherSide(Side thisSide, const std::optional<AnalysisResult
     }
     m_sides->verticalHeader()->setVisible(false);
     m_sides->resizeColumnsToContents();
-    fitHeight(m_sides);
+    fitTableHeight(m_sides);
     return;
   }
   addRow(tr("Dorsiflexion (°)"), left.rom.dorsiflexion_deg, right.rom.dorsiflexion_deg, 1);
@@ -608,7 +582,7 @@ void ResultsView::setOtherSide(Side thisSide, const std::optional<AnalysisResult
   addRow(tr("ST direction z"), left.st.direction.z(), right.st.direction.z(), 3);
   m_sides->verticalHeader()->setVisible(false);
   m_sides->resizeColumnsToContents();
-  fitHeight(m_sides);
+  fitTableHeight(m_sides);
 }
 
 }  // namespace turmell::ui
