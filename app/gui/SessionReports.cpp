@@ -75,6 +75,16 @@ QString askSavePath(QWidget* parent, const QString& title, bool pdf, const QStri
   return dialog.selectedFiles().constFirst();
 }
 
+// The export's outcome in the notice bar: the file written, or why nothing was.
+void announceExport(ui::MainWindow& window, const report::ExportOutcome& out, const QString& path) {
+  if (out.ok)
+    window.notice()->showNotice(
+        SessionController::tr("Exported %1.").arg(QDir::toNativeSeparators(path)),
+        ui::NoticeBar::Level::Info);
+  else
+    window.notice()->showNotice(out.message, ui::NoticeBar::Level::Error);
+}
+
 }  // namespace
 
 std::optional<report::ProgressReportData> SessionController::loadProgressReport(qint64 patientId,
@@ -142,11 +152,7 @@ void SessionController::exportFromReportView(const QString& format, const QStrin
           : report::exportReport(
                 m_records->database(), std::get<report::ReportData>(*loaded), options,
                 pdf ? report::ExportFormat::Pdf : report::ExportFormat::ResultsCsv, path);
-  if (out.ok)
-    m_window.notice()->showNotice(tr("Exported %1.").arg(QDir::toNativeSeparators(path)),
-                                  ui::NoticeBar::Level::Info);
-  else
-    m_window.notice()->showNotice(out.message, ui::NoticeBar::Level::Error);
+  announceExport(m_window, out, path);
 }
 
 void SessionController::exportProgressReport(ui::Side side) {
@@ -163,11 +169,7 @@ void SessionController::exportProgressReport(ui::Side side) {
   if (path.isEmpty()) return;
   const report::ExportOutcome out =
       report::exportProgressReport(m_records->database(), *data, reportOptions(m_window), path);
-  if (out.ok)
-    m_window.notice()->showNotice(tr("Exported %1.").arg(QDir::toNativeSeparators(path)),
-                                  ui::NoticeBar::Level::Info);
-  else
-    m_window.notice()->showNotice(out.message, ui::NoticeBar::Level::Error);
+  announceExport(m_window, out, path);
 }
 
 void SessionController::printReport() {
