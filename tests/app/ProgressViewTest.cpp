@@ -24,6 +24,7 @@
 #include <cmath>
 #include <memory>
 
+#include "AnswerModal.h"
 #include "KnownVisits.h"
 #include "SessionController.h"
 #include "turmell/device/DeviceProfile.h"
@@ -67,23 +68,7 @@ int findRow(const QTableWidget* table, const QStringList& cells) {
   return -1;
 }
 
-// Answers the next modal dialog of type T (polled: exec() blocks the caller).
-template <typename T>
-std::shared_ptr<bool> answerNextModal(std::function<void(T&)> answer) {
-  auto answered = std::make_shared<bool>(false);
-  auto* poll = new QTimer(qApp);
-  poll->setInterval(50);
-  QObject::connect(poll, &QTimer::timeout, [poll, answered, answer] {
-    auto* dialog = qobject_cast<T*>(QApplication::activeModalWidget());
-    if (!dialog || !dialog->isVisible()) return;
-    poll->stop();
-    poll->deleteLater();
-    answer(*dialog);
-    *answered = true;
-  });
-  poll->start();
-  return answered;
-}
+using test::answerNextModal;
 
 QString pdfText(const QString& pdf) {
   QProcess p;

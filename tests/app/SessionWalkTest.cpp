@@ -45,6 +45,7 @@
 #include <functional>
 #include <memory>
 
+#include "AnswerModal.h"
 #include "SessionController.h"
 #include "turmell/device/DeviceProfile.h"
 #include "turmell/session/PatientProgress.h"
@@ -84,23 +85,7 @@ void screenshot(QWidget& widget, const QString& name) {
   EXPECT_TRUE(top->screen()->grabWindow(top->winId()).save(file)) << file.toStdString();
 }
 
-// Runs `answer` on the next modal dialog of type T (polled: exec() blocks the caller).
-template <typename T>
-std::shared_ptr<bool> answerNextModal(std::function<void(T&)> answer) {
-  auto answered = std::make_shared<bool>(false);
-  auto* poll = new QTimer(qApp);
-  poll->setInterval(50);
-  QObject::connect(poll, &QTimer::timeout, [poll, answered, answer] {
-    auto* dialog = qobject_cast<T*>(QApplication::activeModalWidget());
-    if (!dialog || !dialog->isVisible()) return;
-    poll->stop();
-    poll->deleteLater();
-    answer(*dialog);
-    *answered = true;
-  });
-  poll->start();
-  return answered;
-}
+using test::answerNextModal;
 
 template <typename T>
 T* child(QWidget& parent, const char* name) {
