@@ -79,6 +79,12 @@ constexpr double kMaxExactJsonInteger = 9007199254740992.0;  // 2^53
 
 }  // namespace
 
+bool isAcceptedTrial(const storage::Trial& trial) {
+  return trial.status == storage::TrialStatus::Complete && !trial.excluded;
+}
+
+bool isUsedPose(const storage::PoseRecord& pose) { return pose.status == storage::PoseStatus::Ok; }
+
 SessionInput readSessionInput(storage::ClinicalRecords& records, qint64 sessionId) {
   SessionInput in;
   in.sessionId = sessionId;
@@ -94,11 +100,11 @@ SessionInput readSessionInput(storage::ClinicalRecords& records, qint64 sessionI
   const auto registrations = records.registrationsOfSession(sessionId);
   if (!registrations.empty()) in.registrationId = registrations.back().id;
   for (const storage::Trial& t : records.trialsOfSession(sessionId)) {
-    if (t.status != storage::TrialStatus::Complete || t.excluded) continue;
+    if (!isAcceptedTrial(t)) continue;
     in.trialIds.push_back(t.id);
     const analysis::Trial kind = analysisTrial(t.kind);
     for (const storage::PoseRecord& p : records.poses(t.id)) {
-      if (p.status != storage::PoseStatus::Ok) continue;
+      if (!isUsedPose(p)) continue;
       in.poses.push_back(analysis::makePose(kind, p.A_mm, p.B_mm, p.C_mm));
     }
   }

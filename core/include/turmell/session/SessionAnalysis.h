@@ -31,6 +31,11 @@ struct SessionInput {
   bool ok() const { return error.isEmpty(); }
 };
 
+// Whether a stored trial is accepted (complete and not excluded) and whether a stored pose of it
+// is used (status ok): the selection above, shared by every reader of a session's poses.
+bool isAcceptedTrial(const storage::Trial& trial);
+bool isUsedPose(const storage::PoseRecord& pose);
+
 // Reads the session's poses and the ids the result refers to. Reads on `records`' connection,
 // so call it on the thread that owns it.
 SessionInput readSessionInput(storage::ClinicalRecords& records, qint64 sessionId);
