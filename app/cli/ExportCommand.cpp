@@ -8,6 +8,7 @@
 #include "turmell/Version.h"
 #include "turmell/io/Csv.h"
 #include "turmell/io/SafeFile.h"
+#include "turmell/report/C3dExport.h"
 #include "turmell/session/SessionAnalysis.h"
 #include "turmell/storage/ClinicalRecords.h"
 #include "turmell/storage/Database.h"
@@ -48,7 +49,10 @@ int runExport(const QStringList& arguments) {
       "platform vertices A, B, C (mm, device base frame) in the input format of 'turmell-cli "
       "fit', from the complete (accepted) trials, as the session's analysis uses them "
       "(interrupted, rejected and still recording trials and unsolved poses left out). --frames: "
-      "every raw sample as received."));
+      "every raw sample as received. --c3d: the same poses as a C3D file (points A, B, C, PM in "
+      "mm, "
+      "both IMUs as analog channels, trial start and end events; docs/interoperability.md), "
+      "recorded in the audit log."));
   const QCommandLineOption database(QStringLiteral("database"),
                                     QStringLiteral("SQLite file or postgresql:... settings."),
                                     QStringLiteral("DB"));
@@ -59,15 +63,35 @@ int runExport(const QStringList& arguments) {
   const QCommandLineOption frames(QStringLiteral("frames"),
                                   QStringLiteral("Raw samples CSV to write."),
                                   QStringLiteral("FILE"));
-  parser.addOptions({database, session, poses, frames});
+  const QCommandLineOption c3d(QStringLiteral("c3d"), QStringLiteral("C3D file to write."),
+                               QStringLiteral("FILE"));
+  const QCommandLineOption trial(QStringLiteral("trial"),
+                                 QStringLiteral("With --c3d: this accepted trial alone."),
+                                 QStringLiteral("ID"));
+  parser.addOptions({database, session, poses, frames, c3d, trial});
   if (auto exit = parseOrExit(parser, arguments, command)) return *exit;
   if (auto exit = requireOptions(parser, {&session}, command)) return *exit;
   qint64 sessionId = 0;
   if (auto exit = sessionOption(parser, session, command, &sessionId)) return *exit;
-  if (!parser.isSet(poses) && !parser.isSet(frames)) {
-    printError(command,
-               QStringLiteral("nothing to export: give --poses FILE and/or --frames FILE"));
+  if (!parser.isSet(poses) && !parser.isSet(frames) && !parser.isSet(c3d)) {
+    printError(
+        command,
+        QStringLiteral("nothing to export: give --poses FILE, --frames FILE and/or --c3d FILE"));
     return kExitUsage;
+  }
+  std::optional<qint64> trialId;
+  if (parser.isSet(trial)) {
+    if (!parser.isSet(c3d)) {
+      printError(command, QStringLiteral("--trial needs --c3d"));
+      return kExitUsage;
+    }
+    bool ok = false;
+    trialId = parser.value(trial).toLongLong(&ok);
+    if (!ok || *trialId <= 0) {
+      printError(command,
+                 QStringLiteral("--trial \"%1\" is not a trial id").arg(parser.value(trial)));
+      return kExitUsage;
+    }
   }
   storage::DatabaseConfig config;
   if (auto exit = databaseOption(parser, database, command, DatabaseFile::MustExist, &config))
@@ -138,6 +162,14 @@ int runExport(const QStringList& arguments) {
       }
     }
     if (!writeFile(parser.value(frames), text, command)) return kExitDataError;
+  }
+  if (parser.isSet(c3d)) {
+    const report::C3dExportOutcome out =
+        report::exportSessionC3d(*db, sessionId, trialId, parser.value(c3d));
+    if (!out.ok) {
+      printError(command, out.message);
+      return kExitDataError;
+    }
   }
   return kExitOk;
 }

@@ -18,3 +18,12 @@ turmell_add_test(report_progress_tests GUI
   TIMEOUT 600
   ENVIRONMENT TURMELL_PDFTOTEXT=${TURMELL_PDFTOTEXT})
 add_dependencies(report_progress_tests turmell-cli)
+
+# C3D: the writer and the session export (also through turmell-cli export --c3d), read back by a
+# reader written in the test from the specification. One short demo session.
+turmell_add_test(c3d_tests
+  SOURCES C3dExportTest.cpp
+  LIBS Turmell::report
+  TIMEOUT 300)
+target_include_directories(c3d_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+add_dependencies(c3d_tests turmell-cli)

@@ -13,7 +13,9 @@ target_sources(turmell_report PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/report/ReportExport.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/report/ReportLanguage.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/report/ProgressReport.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/report/C3dExport.h
   AuditedExport.h
+  C3dExport.cpp
   ChartStyle.h
   ClinicalCharts.cpp
   ClinicalPage.cpp
