@@ -41,7 +41,8 @@ bool writeFile(const QString& path, const QString& text, const QString& command)
 int runExport(const QStringList& arguments) {
   // The one-line error on stderr says what the storage log would; QT_LOGGING_RULES still wins.
   QLoggingCategory::setFilterRules(
-      QStringLiteral("turmell.storage.info=false\nturmell.storage.warning=false"));
+      QStringLiteral("turmell.storage.info=false\nturmell.storage.warning=false\n"
+                     "turmell.report.info=false\nturmell.report.warning=false"));
   const QString command = QStringLiteral("export");
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral(

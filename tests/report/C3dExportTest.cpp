@@ -455,6 +455,11 @@ TEST(C3dExport, ErrorsWriteNothing) {
   EXPECT_EQ(o.message, QStringLiteral("session 9999 does not exist"));
   o = report::exportSessionC3d(*d.db, d.out.sessionId, 9999, file);
   EXPECT_EQ(o.message, QStringLiteral("trial 9999 is not in session %1").arg(d.out.sessionId));
+  const qint64 trial = d.out.trialIds.back();
+  ASSERT_TRUE(d.records->setTrialExclusion(trial, true, QStringLiteral("C3D test")));
+  o = report::exportSessionC3d(*d.db, d.out.sessionId, trial, file);
+  EXPECT_EQ(o.message, QStringLiteral("trial %1 is not accepted (complete, excluded)").arg(trial));
+  ASSERT_TRUE(d.records->setTrialExclusion(trial, false, {}));
   EXPECT_FALSE(QFile::exists(file));
 }
 
@@ -466,6 +471,7 @@ TEST(C3dExport, CommandLineWritesTheSameFileAndOneLineErrors) {
       runCli({QStringLiteral("export"), QStringLiteral("--c3d"), file, QStringLiteral("--database"),
               d.path, QStringLiteral("--session"), session});
   ASSERT_EQ(r.exitCode, 0) << r.errLine().toStdString();
+  EXPECT_TRUE(r.err.isEmpty()) << r.errLine().toStdString();
   expectSession(readC3d(readAll(file)), d, d.out.trialIds);
 
   const QString never = d.dir.filePath(QStringLiteral("cli-never.c3d"));
@@ -484,6 +490,12 @@ TEST(C3dExport, CommandLineWritesTheSameFileAndOneLineErrors) {
               QStringLiteral("--database"), d.path, QStringLiteral("--session"), session,
               QStringLiteral("--trial"), QStringLiteral("x")});
   EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.errLine(), QStringLiteral("turmell-cli export: --trial \"x\" is not a trial id"));
+  // A folder where the file should go: the one-line reason, no audit entry's second line.
+  r = runCli({QStringLiteral("export"), QStringLiteral("--c3d"), d.dir.path(),
+              QStringLiteral("--database"), d.path, QStringLiteral("--session"), session});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err.count('\n'), 1) << r.errLine().toStdString();
   EXPECT_FALSE(QFile::exists(never));
 }
 
