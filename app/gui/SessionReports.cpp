@@ -20,7 +20,6 @@
 #include "turmell/report/ReportData.h"
 #include "turmell/report/ReportDocument.h"
 #include "turmell/report/ReportExport.h"
-#include "turmell/session/PatientProgress.h"
 #include "turmell/ui/LiveView.h"
 #include "turmell/ui/NoticeBar.h"
 #include "turmell/ui/PlatformView.h"
@@ -90,15 +89,10 @@ void announceExport(ui::MainWindow& window, const report::ExportOutcome& out, co
 std::optional<report::ProgressReportData> SessionController::loadProgressReport(qint64 patientId,
                                                                                 storage::Side side,
                                                                                 QString* error) {
-  std::optional<report::ProgressReportData> data =
-      report::loadProgressReportData(*m_records, patientId, side, error);
-  if (!data) return data;
   // The verdicts with the repeatability of the settings, as the Progress view shows them.
-  session::ProgressOptions options;
-  options.side = side;
-  options.repeatability.rom_deg = m_settings.romRepeatability_deg;
-  data->progress = session::patientProgress(*m_records, patientId, options);
-  return data;
+  analysis::Repeatability repeatability;
+  repeatability.rom_deg = m_settings.romRepeatability_deg;
+  return report::loadProgressReportData(*m_records, patientId, side, error, repeatability);
 }
 
 std::optional<LoadedReport> SessionController::loadReportOfView(QString* problem,

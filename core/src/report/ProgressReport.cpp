@@ -51,9 +51,9 @@ QString chart(const char* url, double height_px) {
 
 }  // namespace
 
-std::optional<ProgressReportData> loadProgressReportData(storage::ClinicalRecords& records,
-                                                         qint64 patientId, storage::Side side,
-                                                         QString* error) {
+std::optional<ProgressReportData> loadProgressReportData(
+    storage::ClinicalRecords& records, qint64 patientId, storage::Side side, QString* error,
+    const analysis::Repeatability& repeatability) {
   auto fail = [&](const QString& message) -> std::optional<ProgressReportData> {
     if (error) *error = message;
     qCWarning(lcReport) << message;
@@ -61,6 +61,7 @@ std::optional<ProgressReportData> loadProgressReportData(storage::ClinicalRecord
   };
   session::ProgressOptions options;
   options.side = side;
+  options.repeatability = repeatability;
   ProgressReportData d;
   d.progress = session::patientProgress(records, patientId, options);
   if (!d.progress.ok()) return fail(d.progress.error);

@@ -29,10 +29,10 @@ struct ProgressReportData {
 };
 
 // No value and *error a one-line message when the patient does not exist, cannot be read or has
-// no stored result on that side.
-std::optional<ProgressReportData> loadProgressReportData(storage::ClinicalRecords& records,
-                                                         qint64 patientId, storage::Side side,
-                                                         QString* error = nullptr);
+// no stored result on that side. The verdicts use `repeatability` (the GUI's setting).
+std::optional<ProgressReportData> loadProgressReportData(
+    storage::ClinicalRecords& records, qint64 patientId, storage::Side side,
+    QString* error = nullptr, const analysis::Repeatability& repeatability = {});
 
 ReportContent buildProgressReport(const ProgressReportData& data, const ReportOptions& options);
 
