@@ -264,8 +264,15 @@ ImuCrossCheck crossCheckTrial(const DeviceProfile& profile,
         result.cost = y.squaredNorm();
         result.bias_mm = b;
         if (iteration == kGaussNewtonIterations) break;
-        const Eigen::MatrixXd An = A.leftCols(n);
-        const Eigen::VectorXd step = (An.transpose() * An).ldlt().solve(An.transpose() * y);
+        // Fixed-size normal equations (6 or 7 unknowns): this runs for every sample of every
+        // stored trial the analysis reads, so no heap matrix per step.
+        Eigen::Matrix<double, kUnknowns, 1> step = Eigen::Matrix<double, kUnknowns, 1>::Zero();
+        if (n == kUnknowns) {
+          step = (A.transpose() * A).ldlt().solve(A.transpose() * y);
+        } else {
+          const auto A6 = A.leftCols<6>();
+          step.head<6>() = (A6.transpose() * A6).ldlt().solve(A6.transpose() * y);
+        }
         if (!step.allFinite()) break;
         T.linear() = expSO3(step.head<3>()) * T.linear();
         T.translation() += step.segment<3>(3);
