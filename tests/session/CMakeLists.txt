@@ -15,6 +15,6 @@ target_include_directories(session_progress_tests PRIVATE "${PROJECT_SOURCE_DIR}
 # axis error with each simulated fault against the clean session of the same seed; and a
 # measurement of the IMU rotation fused into the pose (printed only).
 turmell_add_test(session_imu_tests
-  SOURCES ImuExclusionTest.cpp ImuFusionStudyTest.cpp
+  SOURCES ImuExclusionTest.cpp ImuFusionStudyTest.cpp TrialCheckCacheTest.cpp
   LIBS Turmell::report
   TIMEOUT 900)

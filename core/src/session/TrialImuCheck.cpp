@@ -1,10 +1,14 @@
 #include "turmell/session/TrialImuCheck.h"
 
+#include <QCryptographicHash>
 #include <QStringList>
 #include <algorithm>
 #include <cmath>
+#include <list>
 #include <map>
+#include <mutex>
 #include <span>
+#include <type_traits>
 
 #include "turmell/acquisition/SimulatedDevice.h"
 #include "turmell/device/PoseEstimator.h"
@@ -56,12 +60,21 @@ QString describeFaults(const std::vector<StoredFault>& faults) {
   return words.isEmpty() ? QStringLiteral("clean") : words.join(QStringLiteral(", "));
 }
 
-StoredTrialCheck checkStoredTrial(storage::ClinicalRecords& records, qint64 trialId,
-                                  const std::vector<storage::RawSample>& raw,
-                                  const std::vector<storage::PoseRecord>& poses,
-                                  const device::CrossCheckOptions& givenOptions) {
-  StoredTrialCheck out;
-  device::CrossCheckOptions options = givenOptions;
+namespace {
+
+// What a stored trial's check depends on besides its samples and poses: the profile (the
+// device's, calibrated) and the options (with the calibration's gyro biases). Empty reason:
+// ready.
+struct CheckSetup {
+  device::DeviceProfile profile;
+  device::CrossCheckOptions options;
+  QString reason;
+};
+
+CheckSetup setupFor(storage::ClinicalRecords& records, qint64 trialId,
+                    const device::CrossCheckOptions& givenOptions) {
+  CheckSetup out;
+  out.options = givenOptions;
   out.profile = device::defaultDeviceProfile();
   const auto trial = records.trial(trialId);
   if (!trial) {
@@ -91,11 +104,123 @@ StoredTrialCheck checkStoredTrial(storage::ClinicalRecords& records, qint64 tria
       // to measure them from, and an uncorrected bias reads as a base that turns.
       for (std::size_t k = 0; k < choice.calibration->imus.size(); ++k) {
         if (choice.calibration->imus[k])
-          options.imu.gyroBias_dps[k] = choice.calibration->imus[k]->gyroBias_dps;
+          out.options.imu.gyroBias_dps[k] = choice.calibration->imus[k]->gyroBias_dps;
       }
     }
   }
+  return out;
+}
 
+template <typename T>
+void addPlain(QCryptographicHash& h, const T& value) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  h.addData(QByteArrayView(reinterpret_cast<const char*>(&value), sizeof value));
+}
+
+void addVector(QCryptographicHash& h, const Eigen::Vector3d& v) {
+  for (int i = 0; i < 3; ++i) addPlain(h, v[i]);
+}
+
+// Every input of the check but the options, hashed: the samples and poses as read, and the
+// calibrated profile. The options are compared as they are.
+QByteArray checkKey(const device::DeviceProfile& profile,
+                    const std::vector<storage::RawSample>& raw,
+                    const std::vector<storage::PoseRecord>& poses) {
+  QCryptographicHash h(QCryptographicHash::Sha256);
+  h.addData(device::toJson(profile));
+  addPlain(h, raw.size());
+  for (const storage::RawSample& r : raw) {
+    addPlain(h, r.deviceSequence);
+    addPlain(h, r.deviceTime_us);
+    addPlain(h, r.counts);
+    addVector(h, r.imu1Accel_mps2);
+    addVector(h, r.imu1Gyro_dps);
+    addVector(h, r.imu2Accel_mps2);
+    addVector(h, r.imu2Gyro_dps);
+    addPlain(h, r.rawFrame.size());
+    h.addData(r.rawFrame);
+  }
+  addPlain(h, poses.size());
+  for (const storage::PoseRecord& p : poses) {
+    addPlain(h, p.deviceSequence.value_or(-1));
+    addPlain(h, p.deviceSequence.has_value());
+    addPlain(h, p.status);
+    addVector(h, p.A_mm);
+    addVector(h, p.B_mm);
+    addVector(h, p.C_mm);
+  }
+  return h.result();
+}
+
+// The checks already made in this process. A trial is read again and again (showing its
+// result, re-analysing, exporting, the report), and the check is the costly part of reading
+// it; keyed by every input, so an edited sample, pose, calibration or device is a new entry.
+class CheckCache {
+ public:
+  std::optional<StoredTrialCheck> find(const QByteArray& key,
+                                       const device::CrossCheckOptions& options) {
+    const std::lock_guard lock(m_mutex);
+    for (auto it = m_entries.begin(); it != m_entries.end(); ++it) {
+      if (it->key != key || !(it->options == options)) continue;
+      m_entries.splice(m_entries.begin(), m_entries, it);  // most recently used first
+      return m_entries.front().check;
+    }
+    return std::nullopt;
+  }
+  void insert(QByteArray key, const device::CrossCheckOptions& options,
+              const StoredTrialCheck& check) {
+    const std::lock_guard lock(m_mutex);
+    m_entries.push_front({std::move(key), options, check});
+    if (m_entries.size() > kCapacity) m_entries.pop_back();
+  }
+
+ private:
+  // A session has a handful of trials; a batch over many sessions only needs the ones in hand.
+  static constexpr std::size_t kCapacity = 64;
+  struct Entry {
+    QByteArray key;
+    device::CrossCheckOptions options;
+    StoredTrialCheck check;
+  };
+  std::mutex m_mutex;
+  std::list<Entry> m_entries;
+};
+
+CheckCache& checkCache() {
+  static CheckCache cache;
+  return cache;
+}
+
+StoredTrialCheck computeCheck(const CheckSetup& setup, const std::vector<storage::RawSample>& raw,
+                              const std::vector<storage::PoseRecord>& poses);
+
+}  // namespace
+
+StoredTrialCheck checkStoredTrial(storage::ClinicalRecords& records, qint64 trialId,
+                                  const std::vector<storage::RawSample>& raw,
+                                  const std::vector<storage::PoseRecord>& poses,
+                                  const device::CrossCheckOptions& givenOptions) {
+  const CheckSetup setup = setupFor(records, trialId, givenOptions);
+  if (!setup.reason.isEmpty()) {
+    StoredTrialCheck out;
+    out.profile = setup.profile;
+    out.reason = setup.reason;
+    return out;
+  }
+  QByteArray key = checkKey(setup.profile, raw, poses);
+  if (auto cached = checkCache().find(key, setup.options)) return std::move(*cached);
+  StoredTrialCheck out = computeCheck(setup, raw, poses);
+  checkCache().insert(std::move(key), setup.options, out);
+  return out;
+}
+
+namespace {
+
+StoredTrialCheck computeCheck(const CheckSetup& setup, const std::vector<storage::RawSample>& raw,
+                              const std::vector<storage::PoseRecord>& poses) {
+  StoredTrialCheck out;
+  out.profile = setup.profile;
+  const device::CrossCheckOptions& options = setup.options;
   std::map<qint64, const storage::PoseRecord*> poseOf;
   for (const storage::PoseRecord& p : poses)
     if (p.deviceSequence) poseOf[*p.deviceSequence] = &p;
@@ -160,5 +285,7 @@ StoredTrialCheck checkStoredTrial(storage::ClinicalRecords& records, qint64 tria
   std::sort(out.excludedSequences.begin(), out.excludedSequences.end());
   return out;
 }
+
+}  // namespace
 
 }  // namespace turmell::session

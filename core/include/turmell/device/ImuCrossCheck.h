@@ -75,6 +75,8 @@ struct CrossCheckOptions {
   double falseAlarmPerTrial = 0.01;
   int minRunSamples = 5;
   double minTrial_s = 1.0;  // shorter trials are not checked
+
+  bool operator==(const CrossCheckOptions&) const = default;
 };
 
 // What the cross-check found in one sample.

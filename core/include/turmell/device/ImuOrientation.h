@@ -41,6 +41,8 @@ struct ImuNoiseModel {
   // for a warm device whose temperature has changed by about 0.5 °C since).
   double unrestedBias_dps = 0.1;
 
+  bool operator==(const ImuNoiseModel&) const = default;
+
   // The white noise of one sample (°/s) at `rate_hz`: density · √(rate/2), with the rounding
   // to one LSB added in quadrature.
   double gyroSampleSigma_dps(double rate_hz) const;
@@ -67,6 +69,8 @@ struct ImuOrientationOptions {
   double minRest_s = 0.5;
   double maxRest_s = 2.0;
   bool gravityCorrection = true;
+
+  bool operator==(const ImuOrientationOptions&) const = default;
 };
 
 struct ImuOrientationTrack {
