@@ -1199,6 +1199,10 @@
             <numerusform>%n cambios en estos registros se hicieron fuera de Turmell (SQL directo); «turmell-cli db check» los enumera.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>The session cannot be read: %1</source>
+        <translation>No se puede leer la sesión: %1</translation>
+    </message>
 </context>
 <context>
     <name>turmell::model::PatientListModel</name>

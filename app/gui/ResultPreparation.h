@@ -21,6 +21,10 @@ namespace turmell::app {
 struct PreparedResult {
   quint64 generation = 0;  // the session workspace it was prepared for (SessionController)
   std::optional<analysis::FitResult> fit;  // a fresh fit; no value for a stored result
+  // Why nothing was fitted, for the notice: the session could not be read, or it has no
+  // accepted poses (an information, not an error).
+  QString inputProblem;
+  bool inputProblemIsInfo = false;
   ui::AnalysisResult shown;
   ui::ManifoldChartData chart;
   ui::ManifoldSurfaceData surface;

@@ -63,9 +63,22 @@
 
 namespace turmell::app {
 
-namespace {}  // namespace
+Q_LOGGING_CATEGORY(lcResults, "turmell.gui.results")
 
 namespace {
+
+// A read-only connection of the calling thread (a worker's): the GUI thread's connection
+// belongs to it alone.
+std::unique_ptr<storage::Database> openReadOnly(const storage::DatabaseConfig& config,
+                                                storage::OpenReport* report) {
+  storage::OpenOptions options;
+  options.readOnly = true;
+  options.migrate = false;
+  options.recoverInterrupted = false;
+  options.checkIntegrity = false;
+  options.backupBeforeMigration = false;
+  return storage::Database::open(config, options, report);
+}
 
 QString trialStatusText(storage::TrialStatus status) {
   switch (status) {
@@ -91,6 +104,23 @@ QString sessionTitle(const session::SessionWorkspace& w) {
 }
 
 }  // namespace
+
+// The session's accepted poses, read on a worker's own connection: reading a trial runs its
+// IMU check (session::usedTrialPoses), some hundred milliseconds for a session not yet read in
+// this process: too long for the GUI thread.
+session::SessionInput SessionController::readInputOffGuiThread(
+    const storage::DatabaseConfig& config, qint64 sessionId) {
+  storage::OpenReport report;
+  const auto db = openReadOnly(config, &report);
+  if (!db) {
+    session::SessionInput in;
+    in.sessionId = sessionId;
+    in.error = tr("The session cannot be read: %1").arg(report.message);
+    return in;
+  }
+  storage::ClinicalRecords records(*db);
+  return session::readSessionInput(records, sessionId);
+}
 
 SessionController::SessionController(ui::MainWindow& window, ui::AppSettings settings,
                                      storage::DatabaseConfig database,
@@ -304,14 +334,8 @@ void SessionController::checkRecordsContent() {
   });
   const storage::DatabaseConfig config = m_databaseConfig;
   m_contentCheck.setFuture(QtConcurrent::run([config] {
-    storage::OpenOptions options;
-    options.readOnly = true;
-    options.migrate = false;
-    options.recoverInterrupted = false;
-    options.checkIntegrity = false;
-    options.backupBeforeMigration = false;
     storage::OpenReport report;
-    const auto db = storage::Database::open(config, options, &report);
+    const auto db = openReadOnly(config, &report);
     if (!db) {
       storage::ContentReport r;
       r.error = report.message;
@@ -520,7 +544,8 @@ void SessionController::showStoredResult(qint64 id) {
   showOtherSide(other);
   m_window.reportView()->setExportEnabled(true);
   if (id == m_workspace->newestResult()->id) showReportPreview();
-  session::SessionInput input = session::readSessionInput(*m_records, m_workspace->session.id);
+  const storage::DatabaseConfig config = m_databaseConfig;
+  const qint64 sessionId = m_workspace->session.id;
   const quint64 generation = m_generation;
   auto* watcher = new QFutureWatcher<PreparedResult>(this);
   connect(watcher, &QFutureWatcher<PreparedResult>::finished, this, [this, watcher] {
@@ -530,8 +555,10 @@ void SessionController::showStoredResult(qint64 id) {
     applyPrepared(prepared);
   });
   watcher->setFuture(
-      QtConcurrent::run(&m_background, [stored = *result, input = std::move(input), generation] {
+      QtConcurrent::run(&m_background, [stored = *result, config, sessionId, generation] {
         runBelowGuiPriority();
+        const session::SessionInput input = readInputOffGuiThread(config, sessionId);
+        if (!input.ok()) qCWarning(lcResults) << "stored result without its poses:" << input.error;
         PreparedResult p = prepareStored(stored, input);
         p.generation = generation;
         return p;
@@ -1308,24 +1335,19 @@ void SessionController::onRedo(int /*step*/) {
 
 void SessionController::analyse(analysis::FitMethod method, bool comparison) {
   if (m_fit.isRunning()) return;
-  // session::analyseSession split across threads: the stored poses of the session's accepted
-  // trials are read here, on the GUI thread that owns the database connection; the worker only
-  // fits them; showResult stores the result, again on the GUI thread. Without a database the
-  // in-memory poses of the accepted trials are fitted and nothing is stored.
-  session::SessionInput input;
-  if (m_records && m_workspace) {
-    input = session::readSessionInput(*m_records, m_workspace->session.id);
-    if (!input.ok()) {
-      m_window.notice()->showNotice(input.error, ui::NoticeBar::Level::Error);
+  // session::analyseSession split across threads: a worker reads the stored poses of the
+  // session's accepted trials on a connection of its own (with their IMU checks) and fits them;
+  // showResult stores the result, on the GUI thread that owns the database connection. Without a
+  // database the in-memory poses of the accepted trials are fitted and nothing is stored.
+  std::optional<session::SessionInput> given;
+  if (!m_records || !m_workspace) {
+    if (m_accepted.empty()) {
+      m_window.notice()->showNotice(tr("No accepted trials in this session yet: capture first."),
+                                    ui::NoticeBar::Level::Info);
       return;
     }
-  } else {
-    input.poses = m_accepted;
-  }
-  if (input.poses.empty()) {
-    m_window.notice()->showNotice(tr("No accepted trials in this session yet: capture first."),
-                                  ui::NoticeBar::Level::Info);
-    return;
+    given.emplace();
+    given->poses = m_accepted;
   }
   m_cancelFit = false;
   m_fitProgress_permille = 0;
@@ -1337,25 +1359,42 @@ void SessionController::analyse(analysis::FitMethod method, bool comparison) {
     m_fitProgress_permille = static_cast<int>(fraction * 1000.0);
     return !m_cancelFit.load();
   };
-  m_fitInput = std::move(input);
-  m_fitOptions = options;
+  m_fitSessionId = m_workspace ? m_workspace->session.id : 0;
   // The worker fits and then prepares everything heavy the views need (prepareFit), so the
   // GUI thread only copies finished data into them.
   const quint64 generation = m_generation;
-  m_fit.setFuture(
-      QtConcurrent::run(&m_background, [input = m_fitInput, options, comparison, generation] {
-        runBelowGuiPriority();
-        PreparedResult p =
-            prepareFit(analysis::fitAnkleAxes(input.poses, options), input, options, comparison);
-        p.generation = generation;
-        return p;
-      }));
+  const storage::DatabaseConfig config = m_databaseConfig;
+  const qint64 sessionId = m_fitSessionId;
+  m_fit.setFuture(QtConcurrent::run(&m_background, [given, config, sessionId, options, comparison,
+                                                    generation] {
+    runBelowGuiPriority();
+    const session::SessionInput input = given ? *given : readInputOffGuiThread(config, sessionId);
+    PreparedResult p;
+    if (!input.ok()) {
+      p.inputProblem = input.error;
+    } else if (input.poses.empty()) {
+      p.inputProblem =
+          SessionController::tr("No accepted trials in this session yet: capture first.");
+      p.inputProblemIsInfo = true;
+    } else {
+      p = prepareFit(analysis::fitAnkleAxes(input.poses, options), input, options, comparison);
+    }
+    p.generation = generation;
+    return p;
+  }));
 }
 
 void SessionController::onFitDone() {
   const PreparedResult prepared = m_fit.result();
   if (prepared.generation != m_generation) return;  // fitted for a session no longer shown
   m_window.resultsView()->setFitProgress(std::nullopt);
+  if (!prepared.inputProblem.isEmpty()) {
+    m_window.notice()->showNotice(prepared.inputProblem, prepared.inputProblemIsInfo
+                                                             ? ui::NoticeBar::Level::Info
+                                                             : ui::NoticeBar::Level::Error);
+    if (m_demo) emit demoFinished(false);
+    return;
+  }
   if (!prepared.fit || !prepared.fit->ok()) {
     m_window.notice()->showNotice(
         prepared.fit && prepared.fit->status == analysis::FitStatus::Cancelled
@@ -1377,8 +1416,7 @@ void SessionController::showResult(const PreparedResult& prepared, bool comparis
   PreparedResult shown = prepared;
   // The result is part of the session's record: what session::analyseSession stores. Earlier
   // results stay, listed in the history.
-  if (m_records && m_workspace && prepared.toStore &&
-      m_fitInput.sessionId == m_workspace->session.id) {
+  if (m_records && m_workspace && prepared.toStore && m_fitSessionId == m_workspace->session.id) {
     const storage::WriteResult w = m_records->addResult(*prepared.toStore);
     if (!w) {
       m_window.notice()->showNotice(w.error, ui::NoticeBar::Level::Error);

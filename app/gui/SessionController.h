@@ -88,6 +88,9 @@ class SessionController : public QObject {
   void resultShown(qint64 resultId);
 
  private:
+  // The session's accepted poses, read on a worker's own read-only connection (see the .cpp).
+  static session::SessionInput readInputOffGuiThread(const storage::DatabaseConfig& config,
+                                                     qint64 sessionId);
   void reloadPatients();
   void reloadSessions();  // also the Progress view (the patient's visits)
   void refreshProgress();
@@ -234,7 +237,7 @@ class SessionController : public QObject {
   bool m_fitIsComparison = false;
   // What the running (or last) fit was given: the session's stored poses and the ids its result
   // refers to, and the options; showResult stores the result from them.
-  session::SessionInput m_fitInput;
+  qint64 m_fitSessionId = 0;  // the session the running fit is of
   analysis::FitOptions m_fitOptions;
   std::optional<analysis::TwoAxisModel> m_model;  // of the result shown (geodesics)
   // Live angles: the registration-based model of the workspace (built once per generation),

@@ -252,5 +252,22 @@ TEST_F(SessionSwitchTest, OpeningAStoredSessionShowsItsResultAtOnceAndStoresNoth
   EXPECT_EQ(records.resultsOfSession(s_left.id).size(), 1u);  // shown, not analysed again
 }
 
+TEST_F(SessionSwitchTest, AnalysingASessionWithoutAcceptedTrialsSaysSoAndStoresNothing) {
+  // The worker reads the session on its own connection, finds no accepted poses and says so:
+  // the notice comes back to the GUI thread, nothing is fitted, nothing stored.
+  open(s_empty, std::nullopt);
+  m_window->action(ui::MainWindow::Action::Analyse)->trigger();
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return m_window->notice()->text().contains(QStringLiteral("No accepted trials")); },
+      kTimeout_ms))
+      << m_window->notice()->text().toStdString();
+  QTest::qWait(200);
+  expectShowsNothingOfAnotherSession();
+  auto db = storage::Database::open(storage::DatabaseConfig::sqlite(s_path));
+  ASSERT_TRUE(db);
+  storage::ClinicalRecords records(*db);
+  EXPECT_TRUE(records.resultsOfSession(s_empty).empty());
+}
+
 }  // namespace
 }  // namespace turmell::app
