@@ -14,19 +14,24 @@
 #include "turmell/session/SessionAnalysis.h"
 #include "turmell/storage/ClinicalRecords.h"
 #include "turmell/storage/Database.h"
+#include "turmell/storage/Pseudonym.h"
 
 namespace turmell::cli {
 namespace {
 
 QString number(double v) { return QString::number(v, 'g', 17); }
 
-QString header(const storage::Patient& patient, const storage::Session& session) {
+// The patient by record number and name, or (pseudonymised) by the pseudonym alone.
+QString header(const storage::Patient& patient, const storage::Session& session,
+               const std::optional<QString>& pseudonym) {
+  const QString who = pseudonym ? QStringLiteral("%1 (pseudonymised)").arg(*pseudonym)
+                                : QStringLiteral("%1 (%2)").arg(io::safeText(patient.identifier),
+                                                                io::safeText(patient.name));
   return QStringLiteral(
-             "# Turmell export: session %1, patient %2 (%3), %4 ankle, started %5\n"
-             "# exported %6 by turmell-cli %7\n")
+             "# Turmell export: session %1, patient %2, %3 ankle, started %4\n"
+             "# exported %5 by turmell-cli %6\n")
       .arg(session.id)
-      .arg(io::safeText(patient.identifier), io::safeText(patient.name),
-           storage::toString(session.side), session.startedAt.toString(Qt::ISODate),
+      .arg(who, storage::toString(session.side), session.startedAt.toString(Qt::ISODate),
            QDateTime::currentDateTimeUtc().toString(Qt::ISODate), QLatin1String(kVersion));
 }
 
@@ -58,8 +63,9 @@ int runExport(const QStringList& arguments) {
       "recorded in the audit log. --fhir: the session's newest result as an HL7 FHIR R4 Bundle "
       "(JSON; Patient, Practitioner, Device and one Observation per ROM value and axis angle in "
       "degrees with its 95 % interval; docs/interoperability.md), recorded in the audit log; "
-      "--pseudonymise leaves the patient's name, birth date and record number out and "
-      "identifies the patient by a stable pseudonym. --osim with --model: a copy of an OpenSim "
+      "--pseudonymise leaves the patient's name, birth date and record number out of every file "
+      "written (the CSV headers, the C3D subject, the FHIR Patient) and identifies the patient "
+      "by a stable pseudonym instead. --osim with --model: a copy of an OpenSim "
       "4.x model whose ankle and subtalar joints of the session's side turn about the measured "
       "axes, placed through the session's registration (docs/interoperability.md), recorded in "
       "the audit log."));
@@ -83,7 +89,8 @@ int runExport(const QStringList& arguments) {
                                 QStringLiteral("FILE"));
   const QCommandLineOption pseudonymise(
       QStringLiteral("pseudonymise"),
-      QStringLiteral("With --fhir: no name, a stable pseudonym as the patient's identifier."));
+      QStringLiteral("No name or record number in any file written: a stable pseudonym "
+                     "identifies the patient."));
   parser.addOptions({database, session, poses, frames, c3d, trial, fhir, pseudonymise});
   // OpenSim: a copy of the user's model with the measured ankle and subtalar axes.
   const QCommandLineOption osim(QStringLiteral("osim"),
@@ -102,10 +109,6 @@ int runExport(const QStringList& arguments) {
       !parser.isSet(osim)) {
     printError(command, QStringLiteral("nothing to export: give --poses FILE, --frames FILE, "
                                        "--c3d FILE, --fhir FILE and/or --osim FILE --model FILE"));
-    return kExitUsage;
-  }
-  if (parser.isSet(pseudonymise) && !parser.isSet(fhir)) {
-    printError(command, QStringLiteral("--pseudonymise needs --fhir"));
     return kExitUsage;
   }
   if (parser.isSet(osim) != parser.isSet(osimModel)) {
@@ -143,10 +146,19 @@ int runExport(const QStringList& arguments) {
     return kExitDataError;
   }
   const storage::Patient patient = records.patient(s->patientId).value_or(storage::Patient{});
+  std::optional<QString> pseudonym;
+  if (parser.isSet(pseudonymise)) {
+    QString why;
+    pseudonym = storage::patientPseudonym(*db, s->patientId, &why);
+    if (!pseudonym) {
+      printError(command, QStringLiteral("cannot pseudonymise: %1").arg(why));
+      return kExitDataError;
+    }
+  }
   const auto trials = records.trialsOfSession(sessionId);
 
   if (parser.isSet(poses)) {
-    QString text = header(patient, *s);
+    QString text = header(patient, *s, pseudonym);
     text += QStringLiteral(
         "# poses: platform vertices A, B, C in mm, device base frame; trial = trial kind\n"
         "trial,A_x,A_y,A_z,B_x,B_y,B_z,C_x,C_y,C_z\n");
@@ -170,7 +182,7 @@ int runExport(const QStringList& arguments) {
       printError(command, QStringLiteral("warning: session %1 has no usable poses").arg(sessionId));
   }
   if (parser.isSet(frames)) {
-    QString text = header(patient, *s);
+    QString text = header(patient, *s, pseudonym);
     text += QStringLiteral(
         "# frames: device_seq (unwrapped frame counter), device_time_us (us since device "
         "boot), host_time_ms (ms since 1970-01-01T00:00Z), count_0..6 (ADC counts), imu1/imu2 "
@@ -198,8 +210,8 @@ int runExport(const QStringList& arguments) {
     if (!writeFile(parser.value(frames), text, command)) return kExitDataError;
   }
   if (parser.isSet(c3d)) {
-    const report::C3dExportOutcome out =
-        report::exportSessionC3d(*db, sessionId, trialId, parser.value(c3d));
+    const report::C3dExportOutcome out = report::exportSessionC3d(
+        *db, sessionId, trialId, parser.value(c3d), parser.isSet(pseudonymise));
     if (!out.ok) {
       printError(command, out.message);
       return kExitDataError;

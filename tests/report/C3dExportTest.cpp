@@ -17,6 +17,7 @@
 #include "turmell/storage/AuditLog.h"
 #include "turmell/storage/ClinicalRecords.h"
 #include "turmell/storage/Database.h"
+#include "turmell/storage/Pseudonym.h"
 
 // A C3D reader written here from the specification (c3d.org, "The C3D File Format User Guide"),
 // sharing no code with io::c3dFile: the header words, the parameter section walked entry by
@@ -339,7 +340,9 @@ Demo& demo() {
 }
 
 // Every frame against the session's poses, its samples' IMUs and the trials' events.
-void expectSession(const C3d& c, Demo& d, const std::vector<qint64>& trialIds) {
+// `subject`: the SUBJECTS:NAMES expected; empty: the patient's identifier (the identified file).
+void expectSession(const C3d& c, Demo& d, const std::vector<qint64>& trialIds,
+                   const QString& subject = {}) {
   ASSERT_TRUE(c.error.isEmpty()) << c.error.toStdString();
   std::vector<analysis::LabelledPose> poses;
   std::vector<std::vector<double>> imus;
@@ -404,7 +407,8 @@ void expectSession(const C3d& c, Demo& d, const std::vector<qint64>& trialIds) {
   }
   EXPECT_EQ(c.p("EVENT", "CONTEXTS").strings()[0], QStringLiteral("Right"));
   const auto patient = d.records->patient(d.out.patientId);
-  EXPECT_EQ(c.p("SUBJECTS", "NAMES").strings(), QStringList{patient->identifier});
+  EXPECT_EQ(c.p("SUBJECTS", "NAMES").strings(),
+            QStringList{subject.isEmpty() ? patient->identifier : subject});
   EXPECT_EQ(c.p("MANUFACTURER", "COMPANY").strings(), QStringList{QStringLiteral("Turmell")});
   EXPECT_EQ(c.p("TRIAL", "ACTUAL_END_FIELD").int16At(0), static_cast<int>(poses.size()));
 }
@@ -435,6 +439,43 @@ TEST(C3dExport, SessionFramesAreTheAnalysedPosesInOrder) {
   EXPECT_EQ(last.value(QStringLiteral("event")).toString(), QStringLiteral("c3d exported"));
   EXPECT_EQ(last.value(QStringLiteral("sha256")).toString(), o.sha256);
   EXPECT_EQ(last.value(QStringLiteral("frames")).toInt(), o.frames);
+}
+
+TEST(C3dExport, PseudonymisedFileNamesNobody) {
+  Demo& d = demo();
+  ASSERT_TRUE(d.out.sessionId > 0);
+  const auto patient = d.records->patient(d.out.patientId);
+  ASSERT_TRUE(patient);
+  const auto pseudonym = storage::patientPseudonym(*d.db, d.out.patientId);
+  ASSERT_TRUE(pseudonym);
+  const QString file = d.dir.filePath(QStringLiteral("pseudonymised.c3d"));
+  const report::C3dExportOutcome o =
+      report::exportSessionC3d(*d.db, d.out.sessionId, std::nullopt, file, true);
+  ASSERT_TRUE(o.ok) << o.message.toStdString();
+  const QByteArray bytes = readAll(file);
+  EXPECT_FALSE(bytes.contains(patient->identifier.toUtf8()));
+  EXPECT_FALSE(bytes.contains("Secretname"));
+  // The same frames, events and parameters as the identified file; the pseudonym as subject.
+  expectSession(readC3d(bytes), d, d.out.trialIds, *pseudonym);
+  const auto entries = storage::auditEntries(*d.db, QStringLiteral("sessions"), d.out.sessionId);
+  ASSERT_FALSE(entries.empty());
+  const QJsonObject last = QJsonDocument::fromJson(entries.back().newValues.toUtf8()).object();
+  EXPECT_EQ(last.value(QStringLiteral("event")).toString(), QStringLiteral("c3d exported"));
+  EXPECT_TRUE(last.value(QStringLiteral("pseudonymised")).toBool());
+
+  // The command line: the C3D and the poses CSV's header carry the pseudonym, not the patient.
+  const QString cliFile = d.dir.filePath(QStringLiteral("cli-pseudonymised.c3d"));
+  const QString csv = d.dir.filePath(QStringLiteral("cli-pseudonymised.csv"));
+  const CliResult r =
+      runCli({QStringLiteral("export"), QStringLiteral("--pseudonymise"), QStringLiteral("--c3d"),
+              cliFile, QStringLiteral("--poses"), csv, QStringLiteral("--database"), d.path,
+              QStringLiteral("--session"), QString::number(d.out.sessionId)});
+  ASSERT_EQ(r.exitCode, 0) << r.errLine().toStdString();
+  expectSession(readC3d(readAll(cliFile)), d, d.out.trialIds, *pseudonym);
+  const QByteArray text = readAll(csv);
+  EXPECT_TRUE(text.contains(pseudonym->toUtf8())) << text.left(200).toStdString();
+  EXPECT_FALSE(text.contains(patient->identifier.toUtf8()));
+  EXPECT_FALSE(text.contains("Secretname"));
 }
 
 TEST(C3dExport, OneTrialAlone) {

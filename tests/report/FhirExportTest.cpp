@@ -498,10 +498,13 @@ TEST(FhirExport, CommandLineWritesTheSameBundleAndOneLineErrors) {
   EXPECT_EQ(r.errLine(),
             QStringLiteral("turmell-cli export: session %1 has no stored result: analyse it first")
                 .arg(d.emptySession));
+  // --pseudonymise holds for every file written: the poses CSV's header names the pseudonym.
+  const QString poses = d.dir.filePath(QStringLiteral("cli-pseudonymised-poses.csv"));
   r = runCli({QStringLiteral("export"), QStringLiteral("--pseudonymise"), QStringLiteral("--poses"),
-              never, QStringLiteral("--database"), d.path, QStringLiteral("--session"), session});
-  EXPECT_EQ(r.exitCode, 2);
-  EXPECT_EQ(r.errLine(), QStringLiteral("turmell-cli export: --pseudonymise needs --fhir"));
+              poses, QStringLiteral("--database"), d.path, QStringLiteral("--session"), session});
+  EXPECT_EQ(r.exitCode, 0) << r.errLine().toStdString();
+  EXPECT_FALSE(readAll(poses).contains("Secretname"));
+  EXPECT_TRUE(readAll(poses).contains("(pseudonymised)"));
   // A file that cannot be written: a folder in its place, and a missing parent folder.
   r = runCli({QStringLiteral("export"), QStringLiteral("--fhir"), d.dir.path(),
               QStringLiteral("--database"), d.path, QStringLiteral("--session"), session});

@@ -15,6 +15,7 @@
 #include "turmell/analysis/Poses.h"
 #include "turmell/protocol/WireProtocol.h"
 #include "turmell/session/SessionAnalysis.h"
+#include "turmell/storage/Pseudonym.h"
 
 namespace turmell::report {
 namespace {
@@ -171,11 +172,23 @@ std::optional<io::C3dContent> sessionC3d(storage::ClinicalRecords& records, qint
 }
 
 C3dExportOutcome exportSessionC3d(storage::Database& db, qint64 sessionId,
-                                  std::optional<qint64> trialId, const QString& path) {
+                                  std::optional<qint64> trialId, const QString& path,
+                                  bool pseudonymise) {
   C3dExportOutcome out;
   storage::ClinicalRecords records(db);
-  const auto content = sessionC3d(records, sessionId, trialId, &out.message);
+  auto content = sessionC3d(records, sessionId, trialId, &out.message);
   if (!content) return out;
+  if (pseudonymise) {
+    const auto session = records.session(sessionId);
+    QString why;
+    const auto pseudonym =
+        session ? storage::patientPseudonym(db, session->patientId, &why) : std::nullopt;
+    if (!pseudonym) {
+      out.message = QStringLiteral("no pseudonymised C3D: %1").arg(why);
+      return out;
+    }
+    content->subject = *pseudonym;
+  }
   const QByteArray bytes = io::c3dFile(*content, &out.message);
   if (bytes.isEmpty()) return out;
   out.frames = static_cast<int>(content->frames.size());
@@ -194,6 +207,7 @@ C3dExportOutcome exportSessionC3d(storage::Database& db, qint64 sessionId,
                   {QStringLiteral("sha256"), out.sha256},
                   {QStringLiteral("trials"), trials},
                   {QStringLiteral("frames"), out.frames},
+                  {QStringLiteral("pseudonymised"), pseudonymise},
                   {QStringLiteral("software_version"), QLatin1String(kVersion)}}};
   if (auto problem = writeAudited(db, event, path, bytes)) {
     out.message = *problem;

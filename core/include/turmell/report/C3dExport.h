@@ -30,8 +30,13 @@ struct C3dExportOutcome {
 
 // Writes sessionC3d() to `path` and records the export in the audit log (event "c3d exported":
 // table "sessions", the session's row, operation "EXPORT", with file, bytes, sha256, trials,
-// frames), in one transaction: no file without its audit entry and no entry without the file.
+// frames, pseudonymised), in one transaction: no file without its audit entry and no entry
+// without the file. `pseudonymise`: the subject is the patient's stable pseudonym
+// (storage::patientPseudonym, as the pseudonymised FHIR bundle's) instead of the clinic's
+// identifier; the file then names nobody (the C3D never carries the name). Refused without a
+// pseudonym key.
 C3dExportOutcome exportSessionC3d(storage::Database& db, qint64 sessionId,
-                                  std::optional<qint64> trialId, const QString& path);
+                                  std::optional<qint64> trialId, const QString& path,
+                                  bool pseudonymise = false);
 
 }  // namespace turmell::report
