@@ -1203,6 +1203,17 @@
         <source>The session cannot be read: %1</source>
         <translation>No se puede leer la sesión: %1</translation>
     </message>
+    <message>
+        <source>Export the accepted trials as a pseudonymised C3D</source>
+        <translation>Exportar los ensayos aceptados como C3D seudonimizado</translation>
+    </message>
+    <message numerus="yes">
+        <source>Exported %n frame(s) of the accepted trials, pseudonymised, to %1.</source>
+        <translation>
+            <numerusform>Exportado %n fotograma de los ensayos aceptados, seudonimizado, a %1.</numerusform>
+            <numerusform>Exportados %n fotogramas de los ensayos aceptados, seudonimizados, a %1.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>turmell::model::PatientListModel</name>
@@ -2320,6 +2331,14 @@
     <message>
         <source>The same bundle without the patient&apos;s name, birth date or record number: a stable pseudonym identifies the patient, for research</source>
         <translation>El mismo paquete sin el nombre, la fecha de nacimiento ni el número de historia del paciente: un seudónimo estable lo identifica, para investigación</translation>
+    </message>
+    <message>
+        <source>C3D trajectories, ps&amp;eudonymised…</source>
+        <translation>Trayectorias C3D, s&amp;eudonimizadas…</translation>
+    </message>
+    <message>
+        <source>The same file with a stable pseudonym as the subject instead of the patient&apos;s record number, for research</source>
+        <translation>El mismo archivo con un seudónimo estable como sujeto en lugar del número de historia del paciente, para investigación</translation>
     </message>
 </context>
 <context>

@@ -17,6 +17,13 @@ QString askSavePath(QWidget* parent, const QString& title, const QString& filter
   return dialog.selectedFiles().constFirst();
 }
 
+QString sessionFileStem(const QString& identifier, const QString& side, qint64 sessionId,
+                        const QString& what, bool pseudonymised) {
+  const QString suffix = what.isEmpty() ? QString() : QLatin1Char('-') + what;
+  if (pseudonymised) return QStringLiteral("session-%1%2-pseudonymised").arg(sessionId).arg(suffix);
+  return QStringLiteral("%1-%2-session-%3%4").arg(identifier, side).arg(sessionId).arg(suffix);
+}
+
 QString askOpenPath(QWidget* parent, const QString& title, const QString& filter,
                     const QString& objectName) {
   QFileDialog dialog(parent, title);

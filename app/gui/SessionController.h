@@ -122,7 +122,7 @@ class SessionController : public QObject {
   void exportFromReportView(const QString& format, const QString& language);
   void exportProgressReport(ui::Side side);
   // Session ▸ Export for other software ▸ C3D, OpenSim (SessionExports.cpp).
-  void exportC3d();
+  void exportC3d(bool pseudonymise);
   void exportOsim();
   void exportFhir(bool pseudonymise);
   // The report the Report view asks for. None, with *problem saying why, when it cannot be

@@ -17,7 +17,7 @@
 
 namespace turmell::app {
 
-void SessionController::exportC3d() {
+void SessionController::exportC3d(bool pseudonymise) {
   if (!m_records || !m_workspace) return;
   const storage::Session& session = m_workspace->session;
   // Before asking where: a session with nothing to export says so at once. The trials are read
@@ -29,17 +29,21 @@ void SessionController::exportC3d() {
         ui::NoticeBar::Level::Error);
     return;
   }
-  const QString stem = QStringLiteral("%1-%2-session-%3")
-                           .arg(m_workspace->patient.identifier, storage::toString(session.side))
-                           .arg(session.id);
-  const QString path = askSavePath(&m_window, tr("Export the accepted trials as C3D"),
-                                   tr("C3D motion files (*.c3d)"), QStringLiteral("c3d"), stem);
+  const QString path = askSavePath(
+      &m_window,
+      pseudonymise ? tr("Export the accepted trials as a pseudonymised C3D")
+                   : tr("Export the accepted trials as C3D"),
+      tr("C3D motion files (*.c3d)"), QStringLiteral("c3d"),
+      sessionFileStem(m_workspace->patient.identifier, storage::toString(session.side), session.id,
+                      pseudonymise ? QStringLiteral("c3d") : QString(), pseudonymise));
   if (path.isEmpty()) return;
   const report::C3dExportOutcome out =
-      report::exportSessionC3d(m_records->database(), session.id, std::nullopt, path);
+      report::exportSessionC3d(m_records->database(), session.id, std::nullopt, path, pseudonymise);
   if (out.ok)
     m_window.notice()->showNotice(
-        tr("Exported %n frame(s) of the accepted trials to %1.", "", out.frames)
+        (pseudonymise ? tr("Exported %n frame(s) of the accepted trials, pseudonymised, to %1.", "",
+                           out.frames)
+                      : tr("Exported %n frame(s) of the accepted trials to %1.", "", out.frames))
             .arg(QDir::toNativeSeparators(path)),
         ui::NoticeBar::Level::Info);
   else
@@ -70,9 +74,8 @@ void SessionController::exportOsim() {
       askOpenPath(&m_window, tr("Choose the OpenSim model to adapt"), tr("OpenSim models (*.osim)"),
                   QStringLiteral("osimModelDialog"));
   if (model.isEmpty()) return;
-  const QString stem = QStringLiteral("%1-%2-session-%3")
-                           .arg(m_workspace->patient.identifier, storage::toString(session.side))
-                           .arg(session.id);
+  const QString stem =
+      sessionFileStem(m_workspace->patient.identifier, storage::toString(session.side), session.id);
   const QString path = askSavePath(&m_window, tr("Save the adapted OpenSim model"),
                                    tr("OpenSim models (*.osim)"), QStringLiteral("osim"), stem);
   if (path.isEmpty()) return;
@@ -98,10 +101,8 @@ void SessionController::exportFhir(bool pseudonymise) {
   }
   // A pseudonymised file's name carries no patient identifier either.
   const QString stem =
-      pseudonymise ? QStringLiteral("session-%1-fhir-pseudonymised").arg(session.id)
-                   : QStringLiteral("%1-%2-session-%3-fhir")
-                         .arg(m_workspace->patient.identifier, storage::toString(session.side))
-                         .arg(session.id);
+      sessionFileStem(m_workspace->patient.identifier, storage::toString(session.side), session.id,
+                      QStringLiteral("fhir"), pseudonymise);
   const QString path =
       askSavePath(&m_window,
                   pseudonymise ? tr("Export the pseudonymised HL7 FHIR bundle")

@@ -53,9 +53,8 @@ report::ReportContent build(const LoadedReport& loaded, const report::ReportOpti
 // A file name that says whose report it is.
 QString fileStem(const LoadedReport& loaded) {
   if (const auto* s = std::get_if<report::ReportData>(&loaded))
-    return QStringLiteral("%1-%2-session-%3")
-        .arg(s->patient.identifier, storage::toString(s->session.side))
-        .arg(s->session.id);
+    return sessionFileStem(s->patient.identifier, storage::toString(s->session.side),
+                           s->session.id);
   const auto& p = std::get<report::ProgressReportData>(loaded);
   return QStringLiteral("%1-%2-progress").arg(p.patient.identifier, storage::toString(p.side));
 }

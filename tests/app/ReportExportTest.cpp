@@ -9,6 +9,7 @@
 #include <QDateTime>
 #include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -30,6 +31,7 @@
 #include "turmell/storage/ClinicalRecords.h"
 #include "turmell/storage/Database.h"
 #include "turmell/storage/DatabaseConfig.h"
+#include "turmell/storage/Pseudonym.h"
 #include "turmell/ui/AppSettings.h"
 #include "turmell/ui/MainWindow.h"
 #include "turmell/ui/NoticeBar.h"
@@ -75,14 +77,17 @@ class ReportExportTest : public ::testing::Test {
   }
 
   // Runs `trigger` and answers the save dialog it opens with `path`.
+  // *proposed (if given): the file name the dialog proposed.
   template <typename Trigger>
-  void answerTheSaveDialog(const QString& path, Trigger trigger) {
+  void answerTheSaveDialog(const QString& path, Trigger trigger, QString* proposed = nullptr) {
     bool answered = false;
     QTimer poll;
     poll.setInterval(50);
     QObject::connect(&poll, &QTimer::timeout, [&] {
       auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
       if (!dialog || dialog->objectName() != QStringLiteral("reportExportDialog")) return;
+      if (proposed && !dialog->selectedFiles().isEmpty())
+        *proposed = QFileInfo(dialog->selectedFiles().constFirst()).fileName();
       dialog->selectFile(path);
       QMetaObject::invokeMethod(dialog, "accept", Qt::QueuedConnection);
       answered = true;
@@ -222,6 +227,46 @@ TEST_F(ReportExportTest, TheC3dExportedFromTheSessionMenuHoldsEveryUsedPose) {
     audited = audited || (e.rowId == sessionId && e.operation == QLatin1String("EXPORT") &&
                           e.newValues.contains(QStringLiteral("c3d exported")));
   EXPECT_TRUE(audited) << "no 'c3d exported' entry for session " << sessionId;
+}
+
+// The pseudonymised C3D from the same menu: neither the file nor its proposed name carries the
+// patient's record number or name; the subject is the database's stable pseudonym.
+TEST_F(ReportExportTest, ThePseudonymisedC3dNamesNobody) {
+  QAction* exportC3d = m_window->action(ui::MainWindow::Action::ExportC3dPseudonymised);
+  ASSERT_TRUE(exportC3d->isEnabled());
+  const QString path = m_dir.filePath(QStringLiteral("pseudonymised.c3d"));
+  QString proposed;
+  answerTheSaveDialog(
+      path, [&] { exportC3d->trigger(); }, &proposed);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return QFile::exists(path); }, kTimeout_ms))
+      << m_window->notice()->text().toStdString();
+  EXPECT_TRUE(m_window->notice()->text().contains(QStringLiteral("pseudonymised")))
+      << m_window->notice()->text().toStdString();
+
+  QString error;
+  const auto config = storage::DatabaseConfig::fromString(m_dbPath, &error);
+  auto db = storage::Database::open(*config);
+  ASSERT_TRUE(db);
+  storage::ClinicalRecords records(*db);
+  const auto patients = records.patients();
+  ASSERT_EQ(patients.size(), 1u);
+  const storage::Patient& patient = patients.front();
+  EXPECT_TRUE(proposed.endsWith(QStringLiteral("-pseudonymised.c3d"))) << proposed.toStdString();
+  EXPECT_FALSE(proposed.contains(patient.identifier)) << proposed.toStdString();
+  QFile f(path);
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  const QByteArray bytes = f.readAll();
+  EXPECT_FALSE(bytes.contains(patient.identifier.toUtf8()));
+  EXPECT_FALSE(bytes.contains(patient.name.toUtf8()));
+  const auto pseudonym = storage::patientPseudonym(*db, patient.id);
+  ASSERT_TRUE(pseudonym);
+  EXPECT_TRUE(bytes.contains(pseudonym->toUtf8()));
+  bool audited = false;
+  for (const storage::AuditEntry& e : storage::auditEntries(*db, QStringLiteral("sessions")))
+    audited = audited || (e.operation == QLatin1String("EXPORT") &&
+                          e.newValues.contains(QStringLiteral("c3d exported")) &&
+                          e.newValues.contains(QStringLiteral("\"pseudonymised\":true")));
+  EXPECT_TRUE(audited) << "no pseudonymised 'c3d exported' entry";
 }
 
 // The OpenSim model: the demo's registration (the simulated malleoli), an open dialog for the

@@ -119,6 +119,9 @@ void MainWindow::createActions() {
   addAction(Action::ExportC3d, tr("&C3D trajectories…"), QKeySequence(),
             tr("The accepted trials' platform points and both IMUs as a C3D file, for "
                "motion-analysis software"));
+  addAction(Action::ExportC3dPseudonymised, tr("C3D trajectories, ps&eudonymised…"), QKeySequence(),
+            tr("The same file with a stable pseudonym as the subject instead of the patient's "
+               "record number, for research"));
   addAction(Action::ExportOsim, tr("&OpenSim model with the measured axes…"), QKeySequence(),
             tr("A copy of your OpenSim model whose ankle and subtalar joints turn about this "
                "session's measured axes"));
@@ -176,7 +179,10 @@ void MainWindow::createActions() {
     showView(View::Report);
     emit printReportRequested();
   });
-  connect(action(Action::ExportC3d), &QAction::triggered, this, &MainWindow::exportC3dRequested);
+  connect(action(Action::ExportC3d), &QAction::triggered, this,
+          [this] { emit exportC3dRequested(false); });
+  connect(action(Action::ExportC3dPseudonymised), &QAction::triggered, this,
+          [this] { emit exportC3dRequested(true); });
   connect(action(Action::ExportOsim), &QAction::triggered, this, &MainWindow::exportOsimRequested);
   connect(action(Action::ExportFhir), &QAction::triggered, this,
           [this] { emit exportFhirRequested(false); });
@@ -242,6 +248,7 @@ void MainWindow::createMenus() {
   QMenu* exports = session->addMenu(tr("E&xport for other software"));
   exports->setObjectName(QStringLiteral("exportMenu"));
   exports->addAction(action(Action::ExportC3d));
+  exports->addAction(action(Action::ExportC3dPseudonymised));
   exports->addAction(action(Action::ExportOsim));
   exports->addSeparator();
   exports->addAction(action(Action::ExportFhir));
@@ -330,6 +337,7 @@ void MainWindow::updateActions() {
   action(Action::ReviewTrials)->setEnabled(sided);
   action(Action::PrintReport)->setEnabled(sided);
   action(Action::ExportC3d)->setEnabled(sided);
+  action(Action::ExportC3dPseudonymised)->setEnabled(sided);
   action(Action::ExportOsim)->setEnabled(sided);
   action(Action::ExportFhir)->setEnabled(sided);
   action(Action::ExportFhirPseudonymised)->setEnabled(sided);

@@ -50,6 +50,7 @@ class MainWindow : public QMainWindow {
     Report,
     PrintReport,
     ExportC3d,
+    ExportC3dPseudonymised,
     ExportOsim,
     ExportFhir,
     ExportFhirPseudonymised,
@@ -104,7 +105,9 @@ class MainWindow : public QMainWindow {
   void captureRequested();
   void analyseRequested();
   void reportRequested();
-  void exportC3dRequested();
+  // The accepted trials as C3D; pseudonymised: a stable pseudonym as the subject instead of the
+  // patient's record number (the file never carries the name).
+  void exportC3dRequested(bool pseudonymise);
   void exportOsimRequested();
   // The session's result as an HL7 FHIR R4 bundle; pseudonymised: without the patient's name,
   // birth date or record number (a stable pseudonym instead), for research.
