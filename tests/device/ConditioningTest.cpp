@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "DeviceTestUtil.h"
@@ -67,6 +69,70 @@ TEST(Conditioning, LeastSquaresJacobianMatchesFiniteDifferencesOfTheEstimator) {
       EXPECT_THAT(fd, IsNear(Eigen::Matrix<double, 9, 1>(M->col(w)), 1e-4 * (1 + M->col(w).norm())))
           << "pose " << k << " wire " << w;
     }
+  }
+}
+
+TEST(Conditioning, SixWireJacobianMatchesFiniteDifferencesOfTheSixWireEstimator) {
+  const DeviceProfile& p = defaultDeviceProfile();
+  const PoseEstimator estimator(p);
+  std::mt19937 rng(37);
+  int compared = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Isometry3d T = test::randomPoseNearHome(p, rng, 15.0, 10.0);
+    const WireLengths l = p.lengthsAt(T);
+    for (int without = 0; without < kSensorCount; ++without) {
+      const auto M = lsqJacobian(p, T, without);
+      ASSERT_TRUE(M.has_value()) << "pose " << k << " without " << without;
+      EXPECT_EQ(M->col(without).norm(), 0.0);
+      // Fewer wires never amplify less (Gauss–Markov again).
+      EXPECT_GE(worstVertexGain(p, T, without), worstVertexGain(p, T) * (1 - 1e-9));
+      // Where B keeps one wire the six are nearly singular and far from linear over any step
+      // the solver resolves (the repair refuses those poses): compared where they are not.
+      if (worstVertexGain(p, T, without) > 30.0) continue;
+      ++compared;
+      PoseOptions six;
+      six.withoutSensor = without;
+      six.initialGuess = T;
+      // Six wires fit exactly, so the solver stops at a residual of about 1e-9 mm, and where a
+      // vertex keeps one wire the second-order term grows as the gain squared: 1 % agreement.
+      const double h = 1e-4;
+      for (int w = 0; w < kSensorCount; ++w) {
+        if (w == without) continue;
+        WireLengths plus = l, minus = l;
+        plus[static_cast<std::size_t>(w)] += h;
+        minus[static_cast<std::size_t>(w)] -= h;
+        const auto ep = estimator.estimate(plus, six), em = estimator.estimate(minus, six);
+        ASSERT_TRUE(ep.ok() && em.ok());
+        const Eigen::Matrix<double, 9, 1> fd =
+            (stack(ep.vertices_base) - stack(em.vertices_base)) / (2 * h);
+        EXPECT_THAT(fd,
+                    IsNear(Eigen::Matrix<double, 9, 1>(M->col(w)), 1e-2 * (1 + M->col(w).norm())))
+            << "pose " << k << " without " << without << " wire " << w;
+      }
+    }
+  }
+  EXPECT_GE(compared, 10);
+}
+
+// The six-wire amplification over the range a session covers, per wire left out (printed for
+// docs/device.md, "Repairing a named wire fault"; some wires leave a pose the six do not fix).
+TEST(Conditioning, PrintsTheSixWireAmplificationOverTheGrid) {
+  const DeviceProfile& p = defaultDeviceProfile();
+  PoseGrid grid;
+  grid.step_deg = 5.0;
+  std::printf("worst vertex gain over the +-20 deg grid: all seven");
+  double all = 0.0;
+  for (double a : grid.values1())
+    for (double b : grid.values2()) all = std::max(all, worstVertexGain(p, grid.poseAt(p, a, b)));
+  std::printf(" %.1f\n", all);
+  for (int w = 0; w < kSensorCount; ++w) {
+    double worst = 0.0, atHome = worstVertexGain(p, p.T_base_platform_home, w);
+    for (double a : grid.values1())
+      for (double b : grid.values2())
+        worst = std::max(worst, worstVertexGain(p, grid.poseAt(p, a, b), w));
+    std::printf("  without %s: at home %.1f, worst %.1f\n",
+                p.sensors[static_cast<std::size_t>(w)].id.toStdString().c_str(), atHome, worst);
+    EXPECT_GE(worst, all);
   }
 }
 

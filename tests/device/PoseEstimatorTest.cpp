@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 
 #include "DeviceTestUtil.h"
 #include "EigenMatchers.h"
@@ -180,6 +182,89 @@ TEST(PoseEstimator, InfeasibleLengthsStillGiveAFiniteBestFit) {
   EXPECT_TRUE(e.T_base_platform.matrix().allFinite());
   EXPECT_TRUE(std::isfinite(e.rms_mm));
   EXPECT_GT(e.rms_mm, 1.0);
+}
+
+// A named faulty wire (a slack or snag) is left out: at a known pose with wire noise on every
+// wire and one wire off by a large offset (10 mm; the simulator's slack reaches 6 mm), the six
+// other wires give the true pose within their own noise (the 6-wire covariance), the seven do not.
+// Every wire in turn, at poses across the flexion and inversion range (PoseGrid), both signs of the
+// offset, where the six wires are well conditioned (worst vertex gain ≤ 20; several wires of A and
+// B are not: docs/device.md, "Repairing a named wire fault").
+TEST(PoseEstimator, LeavingOutAWireThatReadsWrongRecoversThePose) {
+  const DeviceProfile& p = defaultDeviceProfile();
+  const PoseEstimator estimator(p);
+  std::mt19937 rng(41);
+  const double sigma = 0.2;
+  std::normal_distribution<double> noise(0.0, sigma);
+  const PoseGrid grid;
+  int cases = 0, illConditioned = 0;
+  for (const auto& [theta1, theta2] :
+       {std::pair{0.0, 0.0}, std::pair{20.0, 0.0}, std::pair{-20.0, 0.0}, std::pair{0.0, 15.0},
+        std::pair{0.0, -15.0}, std::pair{10.0, -10.0}}) {
+    const Eigen::Isometry3d T = grid.poseAt(p, theta1, theta2);
+    const kinematics::PlatformPoints truth = p.verticesAt(T);
+    for (int w = 0; w < kSensorCount; ++w) {
+      if (worstVertexGain(p, T, w) > 20.0) {
+        ++illConditioned;
+        continue;
+      }
+      for (const double offset : {-10.0, 10.0}) {
+        SCOPED_TRACE(testing::Message() << "pose (" << theta1 << ", " << theta2 << ") wire " << w
+                                        << " offset " << offset);
+        WireLengths l = p.lengthsAt(T);
+        for (double& x : l) x += noise(rng);
+        l[static_cast<std::size_t>(w)] += offset;
+        PoseOptions all;
+        all.wireSigma_mm = sigma;
+        const PoseEstimate seven = estimator.estimate(l, all);
+        PoseOptions six = all;
+        six.withoutSensor = w;  // starts at the home pose
+        const PoseEstimate e = estimator.estimate(l, six);
+        ASSERT_TRUE(e.ok()) << statusWord(e.status);
+        ASSERT_TRUE(e.covarianceValid);
+        ASSERT_TRUE(seven.covarianceValid);
+        // The left-out wire's residual is its error (model − measured), within the noise of
+        // its own length and of the length the six wires predict for it.
+        const Eigen::Matrix<double, 1, 6> Jw = lengthJacobian(p, e.T_base_platform).row(w);
+        const double predicted =
+            std::sqrt((Jw * e.covariance * Jw.transpose())(0, 0) + sigma * sigma);
+        EXPECT_NEAR(e.residuals_mm[static_cast<std::size_t>(w)], -offset, 4.5 * predicted);
+        double worstSeven = 0.0;
+        for (const Vertex v : {Vertex::A, Vertex::B, Vertex::C}) {
+          const Eigen::Vector3d q = p.vertex_platform(v);
+          // 4.5 σ of the 3-D error norm (σ from the trace of the vertex covariance).
+          const double bound = 4.5 * std::sqrt(e.pointCovariance(q).trace());
+          EXPECT_LT((vertexOf(e.vertices_base, v) - vertexOf(truth, v)).norm(), bound)
+              << "vertex " << vertexName(v);
+          worstSeven =
+              std::max(worstSeven, (vertexOf(seven.vertices_base, v) - vertexOf(truth, v)).norm() /
+                                       std::sqrt(seven.pointCovariance(q).trace()));
+        }
+        // With the wrong wire in, some vertex is off by more than the seven wires' noise.
+        EXPECT_GT(worstSeven, 4.5);
+        ++cases;
+      }
+    }
+  }
+  EXPECT_EQ(cases + 2 * illConditioned, 6 * kSensorCount * 2);
+  EXPECT_GE(cases, 40);
+}
+
+TEST(PoseEstimator, ALeftOutWireIsNeitherRangeCheckedNorUsed) {
+  const DeviceProfile& p = defaultDeviceProfile();
+  const Eigen::Isometry3d T = PoseGrid{}.poseAt(p, 10.0, 5.0);
+  WireLengths l = p.lengthsAt(T);
+  l[4] = std::numeric_limits<double>::quiet_NaN();
+  PoseOptions six;
+  six.withoutSensor = 4;
+  const PoseEstimate e = PoseEstimator(p).estimate(l, six);
+  ASSERT_TRUE(e.ok()) << statusWord(e.status);
+  EXPECT_FALSE(e.startedFromAnalytic);
+  EXPECT_THAT(e.vertices_base.C, IsNear(p.verticesAt(T).C, 1e-6));
+  EXPECT_LT(e.rms_mm, 1e-6);
+  l[4] = 1e4;  // out of range
+  EXPECT_TRUE(PoseEstimator(p).estimate(l, six).ok());
+  EXPECT_EQ(PoseEstimator(p).estimate(l).status, PoseStatus::LengthOutOfRange);
 }
 
 TEST(BestRigidPose, RecoversAnExactPose) {

@@ -1,8 +1,10 @@
 #include "turmell/device/Conditioning.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 #include "turmell/device/PoseEstimator.h"
 #include "turmell/geometry/Units.h"
@@ -81,8 +83,11 @@ std::optional<Eigen::Matrix<double, 9, kSensorCount>> analyticJacobian(
 }
 
 std::optional<Eigen::Matrix<double, 9, kSensorCount>> lsqJacobian(const DeviceProfile& profile,
-                                                                  const Eigen::Isometry3d& T) {
-  const Eigen::Matrix<double, kSensorCount, 6> J = lengthJacobian(profile, T);
+                                                                  const Eigen::Isometry3d& T,
+                                                                  int withoutSensor) {
+  assert(withoutSensor < kSensorCount);
+  Eigen::Matrix<double, kSensorCount, 6> J = lengthJacobian(profile, T);
+  if (withoutSensor >= 0) J.row(withoutSensor).setZero();
   const Eigen::Matrix<double, 6, 6> JtJ = J.transpose() * J;
   const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(JtJ);
   if (ldlt.info() != Eigen::Success || ldlt.rcond() < kMinReciprocalCondition) return std::nullopt;
@@ -97,6 +102,15 @@ std::optional<Eigen::Matrix<double, 9, kSensorCount>> lsqJacobian(const DevicePr
     M.middleRows<3>(3 * v) = Gv * dPose;
   }
   return M;
+}
+
+double worstVertexGain(const DeviceProfile& profile, const Eigen::Isometry3d& T,
+                       int withoutSensor) {
+  const auto M = lsqJacobian(profile, T, withoutSensor);
+  if (!M) return std::numeric_limits<double>::infinity();
+  double worst = 0.0;
+  for (const VertexGain& g : gains(*M)) worst = std::max(worst, g.worst);
+  return worst;
 }
 
 Conditioning conditioningAt(const DeviceProfile& profile, const Eigen::Isometry3d& T) {

@@ -5,6 +5,7 @@
 #include <ceres/tiny_solver.h>
 #include <ceres/tiny_solver_autodiff_function.h>
 
+#include <cassert>
 #include <cmath>
 
 namespace turmell::device {
@@ -19,6 +20,7 @@ struct WireResiduals {
   std::array<Eigen::Vector3d, kSensorCount> q_rotated;  // R0 · q_k
   std::array<Eigen::Vector3d, kSensorCount> anchor;
   WireLengths length{};
+  int without = -1;  // a wire left out: residual 0 whatever the pose
 
   template <typename T>
   bool operator()(const T* x, T* residual) const {
@@ -30,7 +32,7 @@ struct WireResiduals {
       const T dx = p[0] + x[3] - T(anchor[i].x());
       const T dy = p[1] + x[4] - T(anchor[i].y());
       const T dz = p[2] + x[5] - T(anchor[i].z());
-      residual[k] = sqrt(dx * dx + dy * dy + dz * dz) - T(length[i]);
+      residual[k] = k == without ? T(0.0) : sqrt(dx * dx + dy * dy + dz * dz) - T(length[i]);
     }
     return true;
   }
@@ -64,8 +66,11 @@ PoseEstimator::PoseEstimator(const DeviceProfile& profile)
       m_analyticStart(profile, TrilaterationOptions{kStartTangentTolerance_mm, false}) {}
 
 PoseEstimate PoseEstimator::estimate(const WireLengths& l, const PoseOptions& options) const {
+  assert(options.withoutSensor < kSensorCount);
+  const int without = options.withoutSensor;
   PoseEstimate e;
   for (int k = 0; k < kSensorCount; ++k) {
+    if (k == without) continue;
     const auto i = static_cast<std::size_t>(k);
     const Sensor& s = m_profile.sensors[i];
     if (!std::isfinite(l[i])) {
@@ -83,7 +88,7 @@ PoseEstimate PoseEstimator::estimate(const WireLengths& l, const PoseOptions& op
   Eigen::Isometry3d start = m_profile.T_base_platform_home;
   if (options.initialGuess) {
     start = *options.initialGuess;
-  } else {
+  } else if (without < 0) {
     const TrilaterationResult a = m_analyticStart.solve(l);
     if (a.ok()) {
       start = bestRigidPose(m_profile, a.vertices_base);
@@ -98,8 +103,9 @@ PoseEstimate PoseEstimator::estimate(const WireLengths& l, const PoseOptions& op
     const Sensor& s = m_profile.sensors[i];
     residuals.q_rotated[i] = R0 * m_profile.vertex_platform(s.vertex);
     residuals.anchor[i] = s.anchor_base_mm;
-    residuals.length[i] = l[i];
+    residuals.length[i] = k == without ? 0.0 : l[i];
   }
+  residuals.without = without;
   const WireFunction function(residuals);
   ceres::TinySolver<WireFunction> solver;
   solver.options.max_num_iterations = options.maxIterations;
@@ -124,11 +130,12 @@ PoseEstimate PoseEstimator::estimate(const WireLengths& l, const PoseOptions& op
   double sum = 0.0;
   for (std::size_t i = 0; i < model.size(); ++i) {
     e.residuals_mm[i] = model[i] - l[i];
-    sum += e.residuals_mm[i] * e.residuals_mm[i];
+    if (static_cast<int>(i) != without) sum += e.residuals_mm[i] * e.residuals_mm[i];
   }
-  e.rms_mm = std::sqrt(sum / kSensorCount);
+  e.rms_mm = std::sqrt(sum / (without >= 0 ? kSensorCount - 1 : kSensorCount));
 
-  const Eigen::Matrix<double, kSensorCount, 6> J = lengthJacobian(m_profile, e.T_base_platform);
+  Eigen::Matrix<double, kSensorCount, 6> J = lengthJacobian(m_profile, e.T_base_platform);
+  if (without >= 0) J.row(without).setZero();
   const Eigen::Matrix<double, 6, 6> JtJ = J.transpose() * J;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(JtJ);
   // A rank-deficient JᵀJ (a pose the wires do not fix) has no covariance.

@@ -38,9 +38,18 @@ struct Conditioning {
 std::optional<Eigen::Matrix<double, 9, kSensorCount>> analyticJacobian(
     const DeviceProfile& profile, const kinematics::PlatformPoints& vertices_base);
 
-// ∂(A, B, C)/∂l (9×7) of the least-squares pose at T: (∂vertices/∂δ)(JᵀJ)⁻¹Jᵀ.
+// ∂(A, B, C)/∂l (9×7) of the least-squares pose at T: (∂vertices/∂δ)(JᵀJ)⁻¹Jᵀ. With
+// `withoutSensor` ≥ 0 that wire's row of J is left out (the pose from the six other wires,
+// PoseOptions::withoutSensor) and its column is zero. No value where the wires used do not fix
+// the pose.
 std::optional<Eigen::Matrix<double, 9, kSensorCount>> lsqJacobian(
-    const DeviceProfile& profile, const Eigen::Isometry3d& T_base_platform);
+    const DeviceProfile& profile, const Eigen::Isometry3d& T_base_platform, int withoutSensor = -1);
+
+// The worst vertex amplification of the least-squares pose at T (the largest `worst` of A, B
+// and C; mm of vertex error per mm of wire error), with wire `withoutSensor` left out (−1: all
+// seven). Infinite where the wires used do not fix the pose.
+double worstVertexGain(const DeviceProfile& profile, const Eigen::Isometry3d& T_base_platform,
+                       int withoutSensor = -1);
 
 Conditioning conditioningAt(const DeviceProfile& profile, const Eigen::Isometry3d& T_base_platform);
 

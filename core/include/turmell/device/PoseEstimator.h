@@ -38,6 +38,12 @@ struct PoseOptions {
   std::optional<Eigen::Isometry3d> initialGuess;
   // Check each length against its sensor's range.
   bool checkRange = true;
+  // The pose from the six other wires: wire `withoutSensor` (profile order) gets weight 0 in the
+  // cost, its length is neither range-checked nor used for the start (the solver starts at
+  // initialGuess, else at the home pose: the analytic start needs all seven), and its residual
+  // (model − measured) is then the wire's error; the covariance is that of the six wires. For a
+  // wire known to read wrong (a named slack or snag). −1: all seven wires.
+  int withoutSensor = -1;
 };
 
 struct PoseEstimate {
@@ -46,7 +52,7 @@ struct PoseEstimate {
   Eigen::Isometry3d T_base_platform = Eigen::Isometry3d::Identity();
   kinematics::PlatformPoints vertices_base;  // at T_base_platform, mm
   WireLengths residuals_mm{};                // model − measured, per wire
-  double rms_mm = 0.0;                       // RMS of residuals_mm
+  double rms_mm = 0.0;  // RMS of residuals_mm (of the six used wires with withoutSensor)
   // Covariance of δ = (ω rad, v mm), σ² (JᵀJ)⁻¹ at the solution. Zero unless covarianceValid.
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
   bool covarianceValid = false;
