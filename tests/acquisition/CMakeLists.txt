@@ -19,8 +19,9 @@ turmell_add_test(acquisition_serial_tests
   LIBS Turmell::core Qt6::SerialPort
   TIMEOUT 300)
 
-# The IMUs check the wires: injected slack, snag and base slip through the real data path.
+# The IMUs check the wires: injected slack, snag and base slip through the real data path; a
+# named wire re-solved from the six others against the simulator's true poses.
 turmell_add_test(acquisition_imu_tests
-  SOURCES ImuCrossCheckTest.cpp
+  SOURCES ImuCrossCheckTest.cpp WireRepairTest.cpp
   LIBS Turmell::core
   TIMEOUT 600)

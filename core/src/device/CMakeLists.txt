@@ -9,6 +9,7 @@ target_sources(turmell_core PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/device/ProfileLookup.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/device/ImuOrientation.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/device/ImuCrossCheck.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/device/WireRepair.h
   DeviceLog.h
   DeviceLog.cpp
   DeviceProfile.cpp
@@ -20,7 +21,8 @@ target_sources(turmell_core PRIVATE
   SensorCalibration.cpp
   ProfileLookup.cpp
   ImuOrientation.cpp
-  ImuCrossCheck.cpp)
+  ImuCrossCheck.cpp
+  WireRepair.cpp)
 
 # The prototype's profile travels inside the library (:/devices/prototype.json), so that the app
 # and the CLI work without any file.

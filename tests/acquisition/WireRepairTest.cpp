@@ -1,0 +1,189 @@
+// A named wire fault repaired: the poses of the affected samples solved again from the six other
+// wires (device::repairNamedWire), through the real data path (simulated bytes → decoder →
+// pipeline with the device EWMA and the least-squares pose → crossCheckTrial → repair). The
+// truth is the simulator's platform pose at each sample. Measured per span (which samples are
+// re-solved) and per wire: the vertex error of the poses the fit would use, against the poses of
+// the same trial without the fault (docs/device.md, "Repairing a named wire fault").
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "turmell/acquisition/CrossCheckInput.h"
+#include "turmell/acquisition/Pipeline.h"
+#include "turmell/acquisition/SimulatedDevice.h"
+#include "turmell/device/Conditioning.h"
+#include "turmell/device/ImuCrossCheck.h"
+#include "turmell/device/WireRepair.h"
+
+namespace turmell::acquisition {
+namespace {
+
+constexpr double kTrialSeconds = 8.0;
+
+struct Trial {
+  device::DeviceProfile profile;
+  std::vector<device::CrossCheckSample> samples;
+  std::vector<Eigen::Isometry3d> truth;  // the platform's true pose per sample (base frame)
+  device::ImuCrossCheck check;
+};
+
+Trial runTrial(InjectedFault fault, int sensor, TrialKind kind, std::uint64_t seed) {
+  SimulatorOptions o;
+  o.trial = kind;
+  o.scriptSeconds = kTrialSeconds;
+  o.seed = seed;
+  o.gyroBias_dps = simulatedGyroBiases(seed);
+  o.faults.injected.kind = fault;
+  o.faults.injected.sensor = sensor;
+  const MovementScript script = MovementScript::make(kind, kTrialSeconds, o.script);
+  const auto window = faultWindow(script);
+  o.faults.injected.start_s = window->first;
+  o.faults.injected.end_s = window->second;
+  const SimulatedDevice truthDevice(o);
+  const SimulatedRecording r = simulateRecording(o, kTrialSeconds);
+  PipelineOptions po;
+  po.pose = PoseMethod::LeastSquares;
+  Pipeline pipeline(o.profile, po);
+  PipelineOutput out;
+  pipeline.feed(r.bytes, 0, out);
+  pipeline.finish(out);
+  Trial t;
+  t.profile = o.profile;
+  t.samples = crossCheckSamples(out.samples);
+  for (const TruthSample& s : r.truth)
+    if (s.sent) t.truth.push_back(truthDevice.T_base_platform(s.angles));
+  device::CrossCheckOptions co;
+  co.wireNoise_mm = o.wireNoise_mm;
+  co.ewmaAlpha = o.alpha_q8 / 256.0;
+  t.check = device::crossCheckTrial(o.profile, t.samples, co);
+  return t;
+}
+
+// Σ of squared vertex errors (A, B, C; mm²) and the count of the poses used.
+struct Error {
+  double sum2 = 0.0;
+  int used = 0;
+  double rms() const { return used ? std::sqrt(sum2 / (3.0 * used)) : NAN; }
+};
+
+Error usedPoseError(const Trial& t, const std::vector<device::SampleUse>& use,
+                    const std::vector<Eigen::Isometry3d>& poses) {
+  Error e;
+  for (std::size_t i = 0; i < t.samples.size() && i < t.truth.size(); ++i) {
+    if (!t.samples[i].poseOk || use[i] == device::SampleUse::LeftOut) continue;
+    const kinematics::PlatformPoints v = t.profile.verticesAt(poses[i]);
+    const kinematics::PlatformPoints w = t.profile.verticesAt(t.truth[i]);
+    e.sum2 += (v.A - w.A).squaredNorm() + (v.B - w.B).squaredNorm() + (v.C - w.C).squaredNorm();
+    ++e.used;
+  }
+  return e;
+}
+
+int studyTrials(int fallback) {
+  if (const char* v = std::getenv("TURMELL_REPAIR_TRIALS")) {
+    const int n = std::atoi(v);
+    if (n > 0) return n;
+  }
+  return fallback;
+}
+
+struct Tally {
+  Error clean, all, excluded, repaired[3];
+  int flagged = 0, left[3] = {0, 0, 0}, fixed[3] = {0, 0, 0}, refused = 0;
+};
+
+constexpr device::RepairSpan kSpans[] = {device::RepairSpan::Flagged, device::RepairSpan::FromOnset,
+                                         device::RepairSpan::FromOnsetToEnd};
+constexpr const char* kSpanNames[] = {"flagged", "from onset", "onset to end"};
+constexpr int kChosen = 1;  // WireRepairOptions' default, RepairSpan::FromOnset
+
+void add(Error& to, const Error& e) {
+  to.sum2 += e.sum2;
+  to.used += e.used;
+}
+
+void tally(Tally& t, const Trial& clean, const Trial& f) {
+  const std::vector<device::SampleUse> all(f.samples.size(), device::SampleUse::Used);
+  std::vector<Eigen::Isometry3d> cleanPoses, faultPoses;
+  for (const auto& s : clean.samples) cleanPoses.push_back(s.T_base_platform);
+  for (const auto& s : f.samples) faultPoses.push_back(s.T_base_platform);
+  add(t.clean,
+      usedPoseError(clean,
+                    std::vector<device::SampleUse>(clean.samples.size(), device::SampleUse::Used),
+                    cleanPoses));
+  add(t.all, usedPoseError(f, all, faultPoses));
+  const std::vector<bool> ex = device::excludedSamples(f.check);
+  std::vector<device::SampleUse> exUse(ex.size());
+  for (std::size_t k = 0; k < ex.size(); ++k)
+    exUse[k] = ex[k] ? device::SampleUse::LeftOut : device::SampleUse::Used;
+  add(t.excluded, usedPoseError(f, exUse, faultPoses));
+  t.flagged += static_cast<int>(std::count(ex.begin(), ex.end(), true));
+  for (int s = 0; s < 3; ++s) {
+    device::WireRepairOptions ro;
+    ro.span = kSpans[s];
+    const device::WireRepair r = device::repairNamedWire(f.profile, f.samples, f.check, ro);
+    add(t.repaired[s], usedPoseError(f, r.use, r.T_base_platform));
+    t.left[s] += r.leftOut;
+    t.fixed[s] += r.repaired;
+    if (s == kChosen) t.refused += r.illConditioned;
+  }
+}
+
+// Per wire, a slack and a snag (flexion and inversion trials in turn; TURMELL_REPAIR_TRIALS=N
+// runs N of each per wire): the RMS vertex error (A, B, C) of the poses the fit would use —
+// all seven-wire poses, the exclusion's, or re-solved over each span — against the clean trial
+// of the same seed. Where the six wires fix the pose the repair keeps the movement and stays
+// within 1.5× of the clean trial's error; where they do not it refuses, and never leaves out
+// more than the exclusion.
+TEST(WireRepair, ResolvedPosesOfANamedWireStayNearTheCleanTrials) {
+  const int perWire = studyTrials(1);
+  const InjectedFault faults[] = {InjectedFault::Slack, InjectedFault::Snag};
+  Tally tallies[2][device::kSensorCount];
+  for (int wire = 0; wire < device::kSensorCount; ++wire) {
+    for (int i = 0; i < perWire; ++i) {
+      const TrialKind kind = (wire + i) % 2 == 0 ? TrialKind::Flexion : TrialKind::Inversion;
+      const std::uint64_t seed =
+          6000 + 100 * static_cast<std::uint64_t>(wire) + static_cast<std::uint64_t>(i);
+      const Trial clean = runTrial(InjectedFault::None, wire, kind, seed);
+      for (int k = 0; k < 2; ++k) {
+        const Trial f = runTrial(faults[k], wire, kind, seed);
+        ASSERT_TRUE(f.check.available) << f.check.reason.toStdString();
+        ASSERT_EQ(f.truth.size(), f.samples.size());
+        tally(tallies[k][wire], clean, f);
+      }
+    }
+  }
+  int repairedWires = 0;
+  for (int k = 0; k < 2; ++k) {
+    for (int wire = 0; wire < device::kSensorCount; ++wire) {
+      const Tally& t = tallies[k][wire];
+      const char* name = injectedFaultName(faults[k]);
+      std::printf("%-5s %s: clean %.3f mm; 7 wires %.3f; excluded %.3f (%d out)", name,
+                  device::defaultDeviceProfile()
+                      .sensors[static_cast<std::size_t>(wire)]
+                      .id.toStdString()
+                      .c_str(),
+                  t.clean.rms(), t.all.rms(), t.excluded.rms(), t.flagged);
+      for (int s = 0; s < 3; ++s)
+        std::printf("; %s %.3f (%d re-solved, %d out)", kSpanNames[s], t.repaired[s].rms(),
+                    t.fixed[s], t.left[s]);
+      std::printf("; refused %d\n", t.refused);
+      EXPECT_LE(t.left[kChosen], t.flagged) << name << " wire " << wire;
+      // A wire the six others replace (at least 90 % of what the exclusion left out re-solved).
+      if (t.fixed[kChosen] >= 0.9 * t.flagged) {
+        ++repairedWires;
+        EXPECT_LE(t.repaired[kChosen].rms(), 1.5 * t.clean.rms()) << name << " wire " << wire;
+      }
+    }
+  }
+  // The wires whose six others fix the pose (docs/device.md): l1M1, l3M1, l1M3, l2M3.
+  EXPECT_GE(repairedWires, 6);
+}
+
+}  // namespace
+}  // namespace turmell::acquisition
