@@ -200,6 +200,20 @@ TEST(ReportDocument, ShowsTheImuCheckTheResultRecordedPerTrialAndUnderTheAxes) {
   EXPECT_TRUE(text.contains(QStringLiteral("Not checked by the IMUs and used whole: trials 3.")));
   EXPECT_TRUE(text.contains(QStringLiteral("not checked")));
 
+  // The same slack re-solved without the wire: the cell and the line say so, and what stays out.
+  data->trials[1].imuCheck->repairedSamples = 690;
+  data->trials[1].imuCheck->repairedWithout = QStringLiteral("l2M1");
+  data->trials[1].imuCheck->excludedSamples = 10;
+  std::unique_ptr<QTextDocument> repaired(makeDocument(buildReport(*data, {})));
+  const QString repairedText = repaired->toPlainText();
+  EXPECT_TRUE(repairedText.contains(QStringLiteral(
+      "slack wire l2M1; re-solved without wire l2M1 for 690 samples; 10 samples left out")))
+      << repairedText.toStdString();
+  EXPECT_TRUE(repairedText.contains(
+      QStringLiteral("IMU check: trial 2, slack wire l2M1 (2.5–6.0 s); 690 samples re-solved "
+                     "without the faulty wire, 10 samples left out of the fit.")))
+      << repairedText.toStdString();
+
   // A result stored before the check says so.
   data->imuCheckRecorded = false;
   for (TrialReport& t : data->trials) t.imuCheck.reset();

@@ -75,7 +75,9 @@ const TrialImuSummary* faultedTrial(const std::vector<TrialImuSummary>& checks) 
   return nullptr;
 }
 
-TEST(ImuExclusion, FlaggedSamplesStayOutOfTheFitTheExportAndTheC3d) {
+// A slack on l3M1, whose six other wires fix the pose: its samples are re-solved without it and
+// used, in the fit, the export, the C3D and the result alike; nothing of the movement is lost.
+TEST(ImuExclusion, ANamedWireIsResolvedWithoutItInTheFitTheExportAndTheC3d) {
   FaultedSession s(3, acquisition::InjectedFault::Slack, 2);
   ASSERT_TRUE(s.demo.ok()) << s.demo.error.toStdString();
 
@@ -88,8 +90,30 @@ TEST(ImuExclusion, FlaggedSamplesStayOutOfTheFitTheExportAndTheC3d) {
   const device::DeviceProfile profile = device::defaultDeviceProfile();
   EXPECT_EQ(faulted->faults.front().fault.kind, device::ImuFaultKind::WireSlack);
   EXPECT_EQ(faulted->faults.front().sensorId, profile.sensors[2].id);
-  EXPECT_GT(faulted->excludedSamples, 20);
-  EXPECT_LT(faulted->excludedSamples, faulted->okPoses);
+  EXPECT_GT(faulted->repairedSamples, 800) << "the movement is kept";
+  EXPECT_EQ(faulted->repairedWithout, profile.sensors[2].id);
+  EXPECT_LT(faulted->excludedSamples, faulted->repairedSamples / 10);
+  EXPECT_TRUE(
+      describeImuCheck(*faulted).contains(QStringLiteral("re-solved without wire %1 for %2 samples")
+                                              .arg(profile.sensors[2].id)
+                                              .arg(faulted->repairedSamples)))
+      << describeImuCheck(*faulted).toStdString();
+  // The re-solved poses replace the stored ones: the same count of poses, different vertices
+  // where re-solved; ImuExclusion::Ignore keeps the stored poses as they are.
+  std::size_t changed = 0;
+  {
+    std::size_t u = 0;
+    for (std::size_t a = 0; a < all.poses.size() && u < used.poses.size(); ++a) {
+      if (!(all.poses[a].points.A == used.poses[u].points.A) &&
+          !(all.poses[a].points.C == used.poses[u].points.C))
+        ++changed;
+      ++u;
+    }
+  }
+  if (faulted->excludedSamples == 0) {
+    EXPECT_EQ(changed, static_cast<std::size_t>(faulted->repairedSamples));
+  }
+  for (const TrialImuSummary& c : all.imuChecks) EXPECT_EQ(c.repairedSamples, 0);
   int excluded = 0;
   for (const TrialImuSummary& c : used.imuChecks) {
     EXPECT_TRUE(c.checked) << c.reason.toStdString();
@@ -117,6 +141,7 @@ TEST(ImuExclusion, FlaggedSamplesStayOutOfTheFitTheExportAndTheC3d) {
   EXPECT_LE(parameters.value(QLatin1String("poses")).toInt(), static_cast<int>(used.poses.size()));
   const QJsonObject imu = parameters.value(QLatin1String("imu_check")).toObject();
   EXPECT_EQ(imu.value(QLatin1String("excluded_samples")).toInt(), excluded);
+  EXPECT_EQ(imu.value(QLatin1String("repaired_samples")).toInt(), faulted->repairedSamples);
   EXPECT_EQ(imu.value(QLatin1String("unchecked_trials")).toInt(), 0);
   const std::vector<TrialImuSummary> back = imuCheckOfResult(*result);
   ASSERT_EQ(back.size(), used.imuChecks.size());
@@ -124,9 +149,30 @@ TEST(ImuExclusion, FlaggedSamplesStayOutOfTheFitTheExportAndTheC3d) {
   ASSERT_NE(stored, nullptr);
   EXPECT_EQ(stored->trialId, faulted->trialId);
   EXPECT_EQ(stored->excludedSamples, faulted->excludedSamples);
+  EXPECT_EQ(stored->repairedSamples, faulted->repairedSamples);
+  EXPECT_EQ(stored->repairedWithout, profile.sensors[2].id);
   EXPECT_EQ(stored->faults.front().sensorId, profile.sensors[2].id);
   EXPECT_LT(stored->faults.front().first_s, stored->faults.front().last_s);
   EXPECT_EQ(s.demo.analysisImuChecks.size(), used.imuChecks.size());
+}
+
+// A slack on l2M1: without it A keeps two wires and the six barely fix the pose (worst vertex
+// gain 48 at home against 17 for the seven anywhere in ±20°), so its flagged samples stay out
+// and the check says why.
+TEST(ImuExclusion, AWireTheOthersCannotReplaceStaysLeftOut) {
+  FaultedSession s(5, acquisition::InjectedFault::Slack, 1);
+  ASSERT_TRUE(s.demo.ok()) << s.demo.error.toStdString();
+  const SessionInput used = readSessionInput(*s.records, s.demo.sessionId);
+  const TrialImuSummary* faulted = faultedTrial(used.imuChecks);
+  ASSERT_NE(faulted, nullptr);
+  EXPECT_EQ(faulted->faults.front().sensorId, device::defaultDeviceProfile().sensors[1].id);
+  EXPECT_GT(faulted->excludedSamples, 500);
+  EXPECT_GT(faulted->repairRefused, 500);
+  EXPECT_LT(faulted->repairedSamples, faulted->excludedSamples);
+  const QString line = describeImuCheck(*faulted);
+  EXPECT_TRUE(line.contains(QStringLiteral("samples left out of the fit"))) << line.toStdString();
+  EXPECT_TRUE(line.contains(QStringLiteral("the six other wires do not fix the pose")))
+      << line.toStdString();
 }
 
 TEST(ImuExclusion, ACleanSessionLosesNoSample) {
@@ -139,6 +185,7 @@ TEST(ImuExclusion, ACleanSessionLosesNoSample) {
     EXPECT_TRUE(c.checked);
     EXPECT_TRUE(c.faults.empty()) << describeFaults(c.faults).toStdString();
     EXPECT_EQ(c.excludedSamples, 0);
+    EXPECT_EQ(c.repairedSamples, 0);
   }
 }
 
@@ -183,12 +230,13 @@ double rms(const std::vector<double>& v) {
 // The Done-when target: a session with a flagged fault, after exclusion, has axis direction
 // errors within 1.5× of the clean session's. One seed's clean error is a random draw that can
 // come out near zero (0.02° for TC at seed 12 against 0.41° at seed 11), so the ratio is taken
-// on the RMS error over the seeds. Measured over 6 seeds (docs/device.md, "Axis error after
-// exclusion") the target holds for ST (0.87–1.13×) but not for TC (1.85–1.99×): each fault sits
-// in a flexion trial and takes out that trial's whole movement, leaving the TC axis one flexion
-// trial instead of two. So this asserts what was measured: ST within 1.5×, TC within 2.5×, and
-// for a slack wire and a base slip an error at least three times smaller than without the
-// exclusion (10.7× and 15.7× the clean error without it).
+// on the RMS error over the seeds. Measured over 6 seeds (docs/device.md, "Repairing a named
+// wire fault"): a named slack or snag is re-solved from the six other wires and keeps its
+// movement, TC 0.75× / 0.97× and ST 0.91× / 0.99× the clean error; a base slip is still left
+// out from the slip on (it cannot be repaired: nothing measures the base's shift), so its
+// flexion trial keeps only its rests and TC stays at 1.97× (ST 1.01×). So this asserts the
+// target for the wire faults on both axes and, for the slip, ST within 1.5×, TC within 2.5× and
+// at least three times smaller than with the stored poses (15.7× the clean error).
 TEST(ImuExclusion, AxisErrorAfterExcludingAFlaggedFaultStaysNearTheCleanSessions) {
   const int seeds = sessionSeeds(2);
   const struct {
@@ -216,6 +264,9 @@ TEST(ImuExclusion, AxisErrorAfterExcludingAFlaggedFaultStaysNearTheCleanSessions
       ASSERT_TRUE(s.demo.ok()) << s.demo.error.toStdString();
       const TrialImuSummary* flagged = faultedTrial(s.demo.analysisImuChecks);
       ASSERT_NE(flagged, nullptr) << "the fault is flagged";
+      if (f.kind != acquisition::InjectedFault::BaseSlip) {
+        EXPECT_GT(flagged->repairedSamples, 700) << "re-solved without the wire";
+      }
       const AxisErrors e = axisErrors(s.demo.fit);
       const AnalysisOutcome whole =
           analyseSession(*s.records, s.demo.sessionId, {}, false, ImuExclusion::Ignore);
@@ -226,25 +277,28 @@ TEST(ImuExclusion, AxisErrorAfterExcludingAFlaggedFaultStaysNearTheCleanSessions
       wholeTc[k].push_back(w.tc);
       wholeSt[k].push_back(w.st);
       std::printf(
-          "seed %llu %-9s: %4d of %4d left out, TC %.3f ST %.3f deg; without exclusion TC %.3f "
-          "ST %.3f deg\n",
+          "seed %llu %-9s: %4d re-solved, %4d of %4d left out, TC %.3f ST %.3f deg; as stored "
+          "TC %.3f ST %.3f deg\n",
           static_cast<unsigned long long>(seed), acquisition::injectedFaultName(f.kind),
-          flagged->excludedSamples, flagged->okPoses, e.tc, e.st, w.tc, w.st);
+          flagged->repairedSamples, flagged->excludedSamples, flagged->okPoses, e.tc, e.st, w.tc,
+          w.st);
     }
   }
   std::printf("RMS over %d seeds: clean TC %.3f ST %.3f deg\n", seeds, rms(cleanTc), rms(cleanSt));
   for (std::size_t k = 0; k < std::size(faults); ++k) {
     std::printf(
-        "  %-9s after exclusion TC %.3f (%.2fx) ST %.3f (%.2fx); without TC %.3f (%.2fx) ST "
-        "%.3f (%.2fx)\n",
+        "  %-9s repaired or left out: TC %.3f (%.2fx) ST %.3f (%.2fx); as stored TC %.3f (%.2fx) "
+        "ST %.3f (%.2fx)\n",
         acquisition::injectedFaultName(faults[k].kind), rms(tc[k]), rms(tc[k]) / rms(cleanTc),
         rms(st[k]), rms(st[k]) / rms(cleanSt), rms(wholeTc[k]), rms(wholeTc[k]) / rms(cleanTc),
         rms(wholeSt[k]), rms(wholeSt[k]) / rms(cleanSt));
     const char* name = acquisition::injectedFaultName(faults[k].kind);
     EXPECT_LE(rms(st[k]), 1.5 * rms(cleanSt)) << name;
-    EXPECT_LE(rms(tc[k]), 2.5 * rms(cleanTc)) << name;
-    if (faults[k].kind != acquisition::InjectedFault::Snag) {
+    if (faults[k].kind == acquisition::InjectedFault::BaseSlip) {
+      EXPECT_LE(rms(tc[k]), 2.5 * rms(cleanTc)) << name;
       EXPECT_LE(3.0 * rms(tc[k]), rms(wholeTc[k])) << name;
+    } else {
+      EXPECT_LE(rms(tc[k]), 1.5 * rms(cleanTc)) << name;
     }
   }
 }

@@ -235,10 +235,17 @@ QString imuCheckCell(const ReportText& t, const TrialReport& tr) {
   const session::TrialImuSummary& c = *tr.imuCheck;
   if (!c.checked) return t(QT_TRANSLATE_NOOP("Report", "not checked"));
   if (c.faults.empty()) return t(QT_TRANSLATE_NOOP("Report", "clean"));
-  return QStringLiteral("<span style=\"color: %1;\">%2</span>")
-      .arg(QLatin1String(kAlert),
-           faultNames(t, c.faults, false) + QStringLiteral("; ") +
-               t(QT_TRANSLATE_NOOP("Report", "%1 samples left out")).arg(c.excludedSamples));
+  QString what = faultNames(t, c.faults, false);
+  if (c.repairedSamples > 0)
+    what += QStringLiteral("; ") + t(QT_TRANSLATE_NOOP("Report",
+                                                       "re-solved without wire %1 for "
+                                                       "%2 samples"))
+                                       .arg(c.repairedWithout)
+                                       .arg(c.repairedSamples);
+  if (c.repairedSamples == 0 || c.excludedSamples > 0)
+    what += QStringLiteral("; ") +
+            t(QT_TRANSLATE_NOOP("Report", "%1 samples left out")).arg(c.excludedSamples);
+  return QStringLiteral("<span style=\"color: %1;\">%2</span>").arg(QLatin1String(kAlert), what);
 }
 
 // The IMU check of the stored result, as one sentence.
@@ -250,23 +257,33 @@ QString imuCheckLine(const ReportText& t, const ReportData& d) {
   QStringList faulted;
   QStringList unchecked;
   int excluded = 0;
+  int repaired = 0;
   int n = 0;
   for (const TrialReport& tr : d.trials) {
     ++n;
     if (!tr.imuCheck) continue;
     excluded += tr.imuCheck->excludedSamples;
+    repaired += tr.imuCheck->repairedSamples;
     if (!tr.imuCheck->checked) unchecked << QString::number(n);
     if (!tr.imuCheck->faults.empty())
       faulted << t(QT_TRANSLATE_NOOP("Report", "trial %1, %2"))
                      .arg(n)
                      .arg(faultNames(t, tr.imuCheck->faults, true));
   }
-  QString line =
-      faulted.isEmpty()
-          ? t(QT_TRANSLATE_NOOP("Report", "IMU check: no fault found, no sample left out."))
-          : t(QT_TRANSLATE_NOOP("Report", "IMU check: %1; %2 samples left out of the fit."))
-                .arg(faulted.join(QStringLiteral("; ")))
-                .arg(excluded);
+  QString line;
+  if (faulted.isEmpty())
+    line = t(QT_TRANSLATE_NOOP("Report", "IMU check: no fault found, no sample left out."));
+  else if (repaired == 0)
+    line = t(QT_TRANSLATE_NOOP("Report", "IMU check: %1; %2 samples left out of the fit."))
+               .arg(faulted.join(QStringLiteral("; ")))
+               .arg(excluded);
+  else
+    line = t(QT_TRANSLATE_NOOP("Report",
+                               "IMU check: %1; %2 samples re-solved without the faulty wire, %3 "
+                               "samples left out of the fit."))
+               .arg(faulted.join(QStringLiteral("; ")))
+               .arg(repaired)
+               .arg(excluded);
   if (!unchecked.isEmpty())
     line += QLatin1Char(' ') +
             t(QT_TRANSLATE_NOOP("Report", "Not checked by the IMUs and used whole: trials %1."))

@@ -198,7 +198,8 @@ QStringList resultsCsvColumns() {
           QStringLiteral("calibration_id"),
           QStringLiteral("registration_id"),
           QStringLiteral("imu_excluded_samples"),
-          QStringLiteral("imu_faults")};
+          QStringLiteral("imu_faults"),
+          QStringLiteral("imu_repaired_samples")};
 }
 
 namespace {
@@ -209,6 +210,16 @@ QString imuExcluded(const ReportData& d) {
   int n = 0;
   for (const TrialReport& t : d.trials)
     if (t.imuCheck) n += t.imuCheck->excludedSamples;
+  return QString::number(n);
+}
+
+// The samples the result's fit used with their pose re-solved without a named wire, empty when
+// the result has no check.
+QString imuRepaired(const ReportData& d) {
+  if (!d.imuCheckRecorded) return {};
+  int n = 0;
+  for (const TrialReport& t : d.trials)
+    if (t.imuCheck) n += t.imuCheck->repairedSamples;
   return QString::number(n);
 }
 
@@ -282,7 +293,8 @@ QByteArray resultsCsv(const std::vector<ReportData>& sessions) {
                       d.calibrationId ? QString::number(*d.calibrationId) : QString(),
                       d.registration ? QString::number(d.registration->id) : QString(),
                       imuExcluded(d),
-                      imuFaults(d)});
+                      imuFaults(d),
+                      imuRepaired(d)});
     }
   }
   return out;

@@ -119,7 +119,8 @@ SessionInput readSessionInput(storage::ClinicalRecords& records, qint64 sessionI
       qCInfo(lcSession) << "trial" << t.id << "used whole, no IMU check:" << summary.reason;
     else if (!summary.faults.empty())
       qCInfo(lcSession) << "trial" << t.id << describeFaults(summary.faults) << ":"
-                        << summary.excludedSamples << "samples left out";
+                        << summary.excludedSamples << "samples left out," << summary.repairedSamples
+                        << "re-solved without wire" << summary.repairedWithout;
     in.imuChecks.push_back(std::move(summary));
   }
   qCDebug(lcSession) << "session" << sessionId << ":" << in.trialIds.size() << "accepted trials,"
@@ -137,6 +138,7 @@ std::vector<storage::PoseRecord> usedTrialPoses(storage::ClinicalRecords& record
   s.checked = check.available;
   s.reason = check.reason;
   s.faults = check.storedFaults;
+  if (imu == ImuExclusion::Apply) s.repairRefused = check.repairRefused;
   std::erase_if(poses, [&](const storage::PoseRecord& p) {
     if (!isUsedPose(p)) return true;
     ++s.okPoses;
@@ -146,6 +148,17 @@ std::vector<storage::PoseRecord> usedTrialPoses(storage::ClinicalRecords& record
     }
     return false;
   });
+  if (imu == ImuExclusion::Apply) {
+    for (storage::PoseRecord& p : poses) {
+      const StoredTrialCheck::RepairedPose* r = check.repairOf(p);
+      if (!r) continue;
+      p.A_mm = r->A_mm;
+      p.B_mm = r->B_mm;
+      p.C_mm = r->C_mm;
+      ++s.repairedSamples;
+    }
+    if (s.repairedSamples > 0) s.repairedWithout = check.repairedWithoutId;
+  }
   if (summary) *summary = std::move(s);
   return poses;
 }
@@ -153,15 +166,25 @@ std::vector<storage::PoseRecord> usedTrialPoses(storage::ClinicalRecords& record
 QString describeImuCheck(const TrialImuSummary& c) {
   if (!c.checked) return QStringLiteral("not checked by the IMUs (%1): used whole").arg(c.reason);
   if (c.faults.empty()) return QStringLiteral("IMU check clean");
-  return QStringLiteral("%1; %2 of %3 samples left out of the fit")
-      .arg(describeFaults(c.faults))
-      .arg(c.excludedSamples)
-      .arg(c.okPoses);
+  QString line = describeFaults(c.faults);
+  if (c.repairedSamples > 0)
+    line += QStringLiteral("; re-solved without wire %1 for %2 samples")
+                .arg(c.repairedWithout)
+                .arg(c.repairedSamples);
+  if (c.repairedSamples == 0 || c.excludedSamples > 0)
+    line += QStringLiteral("; %1 of %2 samples left out of the fit")
+                .arg(c.excludedSamples)
+                .arg(c.okPoses);
+  if (c.repairRefused > 0)
+    line += QStringLiteral(" (%1 not re-solved: the six other wires do not fix the pose there)")
+                .arg(c.repairRefused);
+  return line;
 }
 
 QJsonObject imuCheckToJson(const std::vector<TrialImuSummary>& checks) {
   QJsonArray trials;
   int excluded = 0;
+  int repaired = 0;
   int unchecked = 0;
   for (const TrialImuSummary& c : checks) {
     QJsonArray faults;
@@ -175,14 +198,21 @@ QJsonObject imuCheckToJson(const std::vector<TrialImuSummary>& checks) {
     QJsonObject t{{QStringLiteral("trial"), static_cast<double>(c.trialId)},
                   {QStringLiteral("checked"), c.checked},
                   {QStringLiteral("faults"), faults},
-                  {QStringLiteral("excluded_samples"), c.excludedSamples}};
+                  {QStringLiteral("excluded_samples"), c.excludedSamples},
+                  {QStringLiteral("repaired_samples"), c.repairedSamples},
+                  {QStringLiteral("repaired_without"), c.repairedWithout.isEmpty()
+                                                           ? QJsonValue(QJsonValue::Null)
+                                                           : QJsonValue(c.repairedWithout)},
+                  {QStringLiteral("repair_refused"), c.repairRefused}};
     if (!c.checked) t.insert(QStringLiteral("reason"), c.reason);
     trials.append(t);
     excluded += c.excludedSamples;
+    repaired += c.repairedSamples;
     unchecked += c.checked ? 0 : 1;
   }
   return {{QStringLiteral("trials"), trials},
           {QStringLiteral("excluded_samples"), excluded},
+          {QStringLiteral("repaired_samples"), repaired},
           {QStringLiteral("unchecked_trials"), unchecked}};
 }
 
@@ -196,6 +226,10 @@ std::vector<TrialImuSummary> imuCheckFromJson(const QJsonObject& imuCheck) {
     s.checked = t.value(QLatin1String("checked")).toBool();
     s.reason = t.value(QLatin1String("reason")).toString();
     s.excludedSamples = t.value(QLatin1String("excluded_samples")).toInt();
+    // Results stored before the repair have none of these: 0 and empty.
+    s.repairedSamples = t.value(QLatin1String("repaired_samples")).toInt();
+    s.repairedWithout = t.value(QLatin1String("repaired_without")).toString();
+    s.repairRefused = t.value(QLatin1String("repair_refused")).toInt();
     for (const QJsonValue& fv : t.value(QLatin1String("faults")).toArray()) {
       const QJsonObject f = fv.toObject();
       const auto kind = faultKindFromWord(f.value(QLatin1String("kind")).toString());

@@ -12,6 +12,7 @@
 
 #include "turmell/acquisition/SimulatedDevice.h"
 #include "turmell/device/PoseEstimator.h"
+#include "turmell/device/WireRepair.h"
 #include "turmell/protocol/Decoder.h"
 #include "turmell/session/DeviceCalibration.h"
 
@@ -41,6 +42,15 @@ std::optional<std::array<double, device::kSensorCount>> ewmaCountsOf(const QByte
 bool StoredTrialCheck::excludes(const storage::PoseRecord& pose) const {
   return pose.deviceSequence && std::binary_search(excludedSequences.begin(),
                                                    excludedSequences.end(), *pose.deviceSequence);
+}
+
+const StoredTrialCheck::RepairedPose* StoredTrialCheck::repairOf(
+    const storage::PoseRecord& pose) const {
+  if (!pose.deviceSequence) return nullptr;
+  const auto it = std::lower_bound(
+      repairedPoses.begin(), repairedPoses.end(), *pose.deviceSequence,
+      [](const RepairedPose& r, qint64 sequence) { return r.deviceSequence < sequence; });
+  return it != repairedPoses.end() && it->deviceSequence == *pose.deviceSequence ? &*it : nullptr;
 }
 
 StoredTrialCheck checkStoredTrial(storage::ClinicalRecords& records, qint64 trialId,
@@ -279,10 +289,27 @@ StoredTrialCheck computeCheck(const CheckSetup& setup, const std::vector<storage
     s.last_s = secondsOf(f.lastSample);
     out.storedFaults.push_back(s);
   }
-  const std::vector<bool> excluded = device::excludedSamples(check);
-  for (std::size_t i = 0; i < excluded.size() && i < raw.size(); ++i)
-    if (excluded[i]) out.excludedSequences.push_back(raw[i].deviceSequence);
+  // What the fit uses: device::excludedSamples, with a named wire fault's poses re-solved from
+  // the six other wires where they fix the pose (device/WireRepair.h).
+  const device::WireRepair repair = device::repairNamedWire(out.profile, samples, check);
+  for (std::size_t i = 0; i < repair.use.size() && i < raw.size(); ++i) {
+    if (repair.use[i] == device::SampleUse::LeftOut) {
+      out.excludedSequences.push_back(raw[i].deviceSequence);
+    } else if (repair.use[i] == device::SampleUse::Repaired) {
+      const kinematics::PlatformPoints v = out.profile.verticesAt(repair.T_base_platform[i]);
+      out.repairedPoses.push_back({raw[i].deviceSequence, v.A, v.B, v.C});
+    }
+  }
   std::sort(out.excludedSequences.begin(), out.excludedSequences.end());
+  std::sort(out.repairedPoses.begin(), out.repairedPoses.end(),
+            [](const StoredTrialCheck::RepairedPose& a, const StoredTrialCheck::RepairedPose& b) {
+              return a.deviceSequence < b.deviceSequence;
+            });
+  out.repairRefused = repair.illConditioned;
+  if (repair.wire >= 0) {
+    out.repairedWithout = repair.wire;
+    out.repairedWithoutId = out.profile.sensors[static_cast<std::size_t>(repair.wire)].id;
+  }
   return out;
 }
 

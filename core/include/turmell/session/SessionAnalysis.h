@@ -20,7 +20,9 @@
 // interrupted and rejected trials are left out) with pose status ok, in trial start order and
 // sample order within a trial, less the samples the IMU cross-check of their trial leaves out
 // (session/TrialImuCheck.h, device::excludedSamples: nothing of a clean trial; the flagged
-// samples of a faulted one, and everything after a base slip). A trial whose check is not
+// samples of a faulted one, and everything after a base slip), and with the poses of a named
+// wire fault (slack, snag) solved again from the six other wires where they fix the pose
+// (device/WireRepair.h: those samples are used, not left out). A trial whose check is not
 // available (no IMU data, too short, old data) is used whole, and SessionInput says so.
 // `turmell-cli export --poses` writes exactly these, to full precision, so `turmell-cli fit` of
 // the export reproduces the stored result digit for digit; the C3D export's frames are the same.
@@ -34,14 +36,22 @@ struct TrialImuSummary {
   std::vector<StoredFault> faults;
   int okPoses = 0;          // poses of the trial with status ok
   int excludedSamples = 0;  // of those, left out of the fit
+  // Of those, used with their pose solved again without the named wire (repairedWithout, its
+  // sensor id; empty when none was re-solved).
+  int repairedSamples = 0;
+  QString repairedWithout;
+  // Samples of the named fault left out because the six other wires do not fix their pose well.
+  int repairRefused = 0;
 };
 
 // One line for a person about a trial's check: "IMU check clean", "not checked by the IMUs
-// (<reason>): used whole", or its faults and "n of m samples left out".
+// (<reason>): used whole", or its faults, "re-solved without wire X for n samples" when a named
+// wire fault was repaired, and "n of m samples left out".
 QString describeImuCheck(const TrialImuSummary& check);
 
-// Whether the analysis leaves out the samples the IMU cross-check flags (the default), or uses
-// every ok pose of the accepted trials (for comparison only).
+// Whether the analysis applies the IMU cross-check (the default: re-solves the poses of a named
+// wire fault without that wire and leaves out the rest of what the check flags), or uses every
+// ok pose of the accepted trials as stored (for comparison only).
 enum class ImuExclusion : std::uint8_t { Apply, Ignore };
 
 // What the analysis of a session reads from the records.
@@ -67,15 +77,18 @@ SessionInput readSessionInput(storage::ClinicalRecords& records, qint64 sessionI
                               ImuExclusion imu = ImuExclusion::Apply);
 
 // The pose records of one stored trial that its analysis uses: status ok and not left out by
-// the trial's IMU cross-check (recomputed here, see above), in sample order; *summary (if given)
-// says what the check found and how many ok poses it left out.
+// the trial's IMU cross-check (recomputed here, see above), in sample order, with A, B, C of
+// the re-solved ones replaced; *summary (if given) says what the check found and how many ok
+// poses it left out and re-solved.
 std::vector<storage::PoseRecord> usedTrialPoses(storage::ClinicalRecords& records, qint64 trialId,
                                                 TrialImuSummary* summary = nullptr,
                                                 ImuExclusion imu = ImuExclusion::Apply);
 
 // The IMU check of a session's analysis for its stored result: {"trials": [{"trial",
 // "checked", "reason" (when not checked), "faults": [{"kind", "sensor", "first_s", "last_s"}],
-// "excluded_samples"}], "excluded_samples": total, "unchecked_trials": n}; and back (trials whose
+// "excluded_samples", "repaired_samples", "repaired_without" (sensor id or null),
+// "repair_refused"}], "excluded_samples": total, "repaired_samples": total,
+// "unchecked_trials": n}; and back (trials whose
 // entry is missing or malformed are left out; an old result without the key gives none).
 QJsonObject imuCheckToJson(const std::vector<TrialImuSummary>& checks);
 std::vector<TrialImuSummary> imuCheckFromJson(const QJsonObject& imuCheck);

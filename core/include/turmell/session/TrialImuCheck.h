@@ -40,6 +40,24 @@ struct StoredTrialCheck {
   // without a device sequence cannot be matched to its sample and is kept.
   std::vector<qint64> excludedSequences;
   bool excludes(const storage::PoseRecord& pose) const;
+
+  // A named wire fault repaired (device/WireRepair.h): the poses of the affected samples solved
+  // again from the six other wires, by device sequence (ascending), base frame, mm. Empty when
+  // nothing was re-solved. Those samples are not in excludedSequences.
+  struct RepairedPose {
+    qint64 deviceSequence = 0;
+    Eigen::Vector3d A_mm = Eigen::Vector3d::Zero();
+    Eigen::Vector3d B_mm = Eigen::Vector3d::Zero();
+    Eigen::Vector3d C_mm = Eigen::Vector3d::Zero();
+  };
+  std::vector<RepairedPose> repairedPoses;
+  int repairedWithout = -1;   // the wire left out (profile order), −1 for none
+  QString repairedWithoutId;  // its sensor id
+  // Samples of the named fault that stay out because the six wires do not fix their pose well
+  // (device::WireRepair::illConditioned).
+  int repairRefused = 0;
+  // The re-solved pose of a stored pose, or null (no device sequence, or not re-solved).
+  const RepairedPose* repairOf(const storage::PoseRecord& pose) const;
 };
 
 StoredTrialCheck checkStoredTrial(storage::ClinicalRecords& records, qint64 trialId,
