@@ -6,6 +6,7 @@
 // the same trial without the fault (docs/device.md, "Repairing a named wire fault").
 #include <gtest/gtest.h>
 
+#include <QElapsedTimer>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -95,6 +96,8 @@ int studyTrials(int fallback) {
 struct Tally {
   Error clean, all, excluded, repaired[3];
   int flagged = 0, left[3] = {0, 0, 0}, fixed[3] = {0, 0, 0}, refused = 0;
+  double chosen_ms = 0.0;  // the time repairNamedWire took with the chosen span (printed)
+  int trials = 0;
 };
 
 constexpr device::RepairSpan kSpans[] = {device::RepairSpan::Flagged, device::RepairSpan::FromOnset,
@@ -126,7 +129,13 @@ void tally(Tally& t, const Trial& clean, const Trial& f) {
   for (int s = 0; s < 3; ++s) {
     device::WireRepairOptions ro;
     ro.span = kSpans[s];
+    QElapsedTimer timer;
+    timer.start();
     const device::WireRepair r = device::repairNamedWire(f.profile, f.samples, f.check, ro);
+    if (s == kChosen) {
+      t.chosen_ms += static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+      ++t.trials;
+    }
     add(t.repaired[s], usedPoseError(f, r.use, r.T_base_platform));
     t.left[s] += r.leftOut;
     t.fixed[s] += r.repaired;
@@ -172,7 +181,7 @@ TEST(WireRepair, ResolvedPosesOfANamedWireStayNearTheCleanTrials) {
       for (int s = 0; s < 3; ++s)
         std::printf("; %s %.3f (%d re-solved, %d out)", kSpanNames[s], t.repaired[s].rms(),
                     t.fixed[s], t.left[s]);
-      std::printf("; refused %d\n", t.refused);
+      std::printf("; refused %d; %.1f ms per trial\n", t.refused, t.chosen_ms / t.trials);
       EXPECT_LE(t.left[kChosen], t.flagged) << name << " wire " << wire;
       // A wire the six others replace (at least 90 % of what the exclusion left out re-solved).
       if (t.fixed[kChosen] >= 0.9 * t.flagged) {
