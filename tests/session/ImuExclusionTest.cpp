@@ -1,7 +1,8 @@
-// The axis fit leaves out what the IMUs flagged, through the real data path: simulated device
-// bytes → decoder → pipeline (least-squares poses) → capture writer → stored trial → the IMU
-// check recomputed from the stored samples (session::checkStoredTrial) → readSessionInput →
-// fit. The truth is the simulator's: the injected fault and the simulated ankle's axes.
+// The axis fit leaves out what the IMUs flagged, or re-solves a named wire's samples without
+// it, through the real data path: simulated device bytes → decoder → pipeline (least-squares
+// poses) → capture writer → stored trial → the IMU check recomputed from the stored samples
+// (session::checkStoredTrial) → readSessionInput → fit. The truth is the simulator's: the
+// injected fault and the simulated ankle's axes.
 #include <gtest/gtest.h>
 
 #include <QElapsedTimer>
