@@ -12,9 +12,9 @@ turmell_add_test(session_progress_tests
 target_include_directories(session_progress_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 
 # The axis fit leaves out what the IMUs flagged (or re-solves a named wire without it): stored
-# trials, export, C3D, result, and the
-# axis error with each simulated fault against the clean session of the same seed; and a
-# measurement of the IMU rotation fused into the pose (printed only).
+# trials, export, C3D, result, and the axis error with each simulated fault against the clean
+# session of the same seed; and a measurement of the IMU rotation fused into the pose (printed
+# only).
 turmell_add_test(session_imu_tests
   SOURCES ImuExclusionTest.cpp ImuFusionStudyTest.cpp TrialCheckCacheTest.cpp
   LIBS Turmell::report
