@@ -722,6 +722,14 @@
         <source>IMU check: the two IMUs against the wires, per trial; the samples of a named fault are left out of the fit.</source>
         <translation>Comprobación IMU: las dos IMU frente a los cables, por prueba; las muestras de un fallo identificado se descartan del ajuste.</translation>
     </message>
+    <message>
+        <source>re-solved without wire %1 for %2 samples</source>
+        <translation>recalculadas sin el cable %1 en %2 muestras</translation>
+    </message>
+    <message>
+        <source>IMU check: %1; %2 samples re-solved without the faulty wire, %3 samples left out of the fit.</source>
+        <translation>Comprobación IMU: %1; %2 muestras recalculadas sin el cable defectuoso, %3 muestras descartadas del ajuste.</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -1836,13 +1844,6 @@
         <source>clean so far</source>
         <translation>sin fallos hasta ahora</translation>
     </message>
-    <message numerus="yes">
-        <source>IMU fault, %n sample(s) left out</source>
-        <translation>
-            <numerusform>fallo IMU, %n muestra descartada</numerusform>
-            <numerusform>fallo IMU, %n muestras descartadas</numerusform>
-        </translation>
-    </message>
     <message>
         <source>The IMUs found a fault in this trial: redo it (check the wire or the base strap first), or accept it and the analysis leaves the flagged samples out.</source>
         <translation>Las IMU encontraron un fallo en este ensayo: repítalo (revise antes el cable o la correa de la base), o acéptelo y el análisis descartará las muestras señaladas.</translation>
@@ -1870,6 +1871,39 @@
         <translation>
             <numerusform>%n muestra descartada del análisis</numerusform>
             <numerusform>%n muestras descartadas del análisis</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>wire %1 left out of %n sample(s)</source>
+        <translation>
+            <numerusform>cable %1 descartado en %n muestra</numerusform>
+            <numerusform>cable %1 descartado en %n muestras</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sample(s) left out</source>
+        <translation>
+            <numerusform>%n muestra descartada</numerusform>
+            <numerusform>%n muestras descartadas</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>IMU fault: %1</source>
+        <translation>Fallo IMU: %1</translation>
+    </message>
+    <message>
+        <source>The IMUs found a fault on wire %1: redo the trial (check the wire first), or accept it and the analysis solves those samples from the six other wires.</source>
+        <translation>Las IMU han encontrado un fallo en el cable %1: repita el ensayo (revise antes el cable) o acéptelo y el análisis calculará esas muestras con los otros seis cables.</translation>
+    </message>
+    <message>
+        <source>&amp;Accept, re-solved without wire %1</source>
+        <translation>&amp;Aceptar, recalculado sin el cable %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sample(s) re-solved without wire %1</source>
+        <translation>
+            <numerusform>%n muestra recalculada sin el cable %1</numerusform>
+            <numerusform>%n muestras recalculadas sin el cable %1</numerusform>
         </translation>
     </message>
 </context>

@@ -317,17 +317,21 @@ int runDemo(const QStringList& arguments) {
                                  : QStringLiteral("not done (%1)").arg(c.reason));
   }
   // What the fit saw: the check recomputed from the stored trials, and what it left out.
-  int excluded = 0;
+  int excluded = 0, repaired = 0;
   QStringList faulted;
   for (const session::TrialImuSummary& c : out.analysisImuChecks) {
     excluded += c.excludedSamples;
+    repaired += c.repairedSamples;
     if (!c.checked || !c.faults.empty())
       faulted << QStringLiteral("trial %1: %2").arg(c.trialId).arg(session::describeImuCheck(c));
   }
   text += faulted.isEmpty()
               ? QStringLiteral("  fit: every trial clean by the IMU check, no sample left out\n")
-              : QStringLiteral("  fit: %1 samples left out; %2\n")
+              : QStringLiteral(
+                    "  fit: %1 samples left out, %2 re-solved without a faulty wire; "
+                    "%3\n")
                     .arg(excluded)
+                    .arg(repaired)
                     .arg(faulted.join(QStringLiteral("; ")));
   printOut(text);
   return kExitOk;

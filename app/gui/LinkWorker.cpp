@@ -12,6 +12,7 @@
 #include "turmell/analysis/Simulator.h"
 #include "turmell/analysis/TrialQuality.h"
 #include "turmell/analysis/TwoAxisModel.h"
+#include "turmell/device/WireRepair.h"
 #include "turmell/geometry/Units.h"
 #include "turmell/session/DeviceCalibration.h"
 #include "turmell/session/SampleRecords.h"
@@ -512,8 +513,13 @@ ui::ImuCheck LinkWorker::checkImus() const {
   out.available = check.available;
   out.reason = check.reason;
   out.checkedSamples = check.samples;
-  const std::vector<bool> excluded = device::excludedSamples(check);
-  out.excludedSamples = static_cast<int>(std::count(excluded.begin(), excluded.end(), true));
+  // What the analysis does with the trial's samples: re-solves a named wire's samples from the
+  // six others where they fix the pose, leaves out the rest of what the check flagged.
+  const device::WireRepair repair = device::repairNamedWire(m_profile, m_checkSamples, check);
+  out.excludedSamples = repair.leftOut;
+  out.repairedSamples = repair.repaired;
+  if (repair.repaired > 0 && repair.wire >= 0 && repair.wire < device::kSensorCount)
+    out.repairedWithout = m_profile.sensors[static_cast<std::size_t>(repair.wire)].id;
   if (m_checkSamples.empty()) return out;
   const auto last = static_cast<int>(m_checkSamples.size()) - 1;
   const auto timeOf = [&](int i) {

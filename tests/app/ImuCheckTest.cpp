@@ -45,7 +45,7 @@ struct Seen {
   QString state;                // the state line then
 };
 
-TEST(ImuCheckOnTheCaptureScreen, NamesTheSlackWireAndLeavesItsSamplesOutOnlyWhereItIs) {
+TEST(ImuCheckOnTheCaptureScreen, NamesTheSlackWireAndReSolvesItsSamplesOnlyWhereItIs) {
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
   QString error;
@@ -84,8 +84,9 @@ TEST(ImuCheckOnTheCaptureScreen, NamesTheSlackWireAndLeavesItsSamplesOutOnlyWher
       seen[step].review = imu->text();
       // TURMELL_IMU_SCREENSHOT=<file.png>: the capture screen of the first faulted trial.
       const QString shot = qEnvironmentVariable("TURMELL_IMU_SCREENSHOT");
+      // Taken 200 ms on, once the layout has settled around the new texts.
       if (!shot.isEmpty() && imu->text().startsWith(QStringLiteral("✖")) && !QFile::exists(shot))
-        window.grab().save(shot);
+        QTimer::singleShot(200, &window, [&window, shot] { window.grab().save(shot); });
       seen[step].accept = accept->text();
       seen[step].state = stateLine->text();
     }
@@ -112,14 +113,20 @@ TEST(ImuCheckOnTheCaptureScreen, NamesTheSlackWireAndLeavesItsSamplesOutOnlyWher
     EXPECT_EQ(steps[i].state, ui::CaptureView::StepState::Accepted) << where;
     if (steps[i].kind == ui::TrialKind::Flexion) {
       ++flexion;
-      // At the end: the wire by its id, what it did, and that its samples are left out.
+      // At the end: the wire by its id, what it did, and what the analysis does with its
+      // samples: the six other wires replace this one (docs/device.md), so they are re-solved
+      // without it rather than left out.
       EXPECT_TRUE(s.review.startsWith(QStringLiteral("✖"))) << where << s.review.toStdString();
       EXPECT_TRUE(s.review.contains(QStringLiteral("wire ") + wire)) << s.review.toStdString();
       EXPECT_TRUE(s.review.contains(QStringLiteral("read short"))) << s.review.toStdString();
-      EXPECT_TRUE(s.review.contains(QStringLiteral("left out of the analysis")))
+      EXPECT_TRUE(s.review.contains(QStringLiteral("re-solved without wire ") + wire))
           << s.review.toStdString();
-      EXPECT_TRUE(s.accept.contains(QStringLiteral("without"))) << s.accept.toStdString();
-      EXPECT_TRUE(s.state.contains(QStringLiteral("IMUs found a fault"))) << s.state.toStdString();
+      EXPECT_FALSE(s.review.contains(QStringLiteral("left out of the analysis")))
+          << s.review.toStdString();
+      EXPECT_TRUE(s.accept.contains(QStringLiteral("re-solved without wire ") + wire))
+          << s.accept.toStdString();
+      EXPECT_TRUE(s.state.contains(QStringLiteral("IMUs found a fault on wire ") + wire))
+          << s.state.toStdString();
       // While it recorded: the same wire, before the trial ended.
       bool named = false;
       for (const QString& t : s.recording)
@@ -158,6 +165,9 @@ TEST(ImuCheckOnTheCaptureScreen, NamesTheSlackWireAndLeavesItsSamplesOutOnlyWher
           ASSERT_EQ(check.faults.size(), 1u) << "trial " << t.id;
           EXPECT_EQ(check.faults[0].kind, device::ImuFaultKind::WireSlack);
           EXPECT_EQ(check.faults[0].sensor, kSlackWire);
+          // The analysis re-solves it without that wire, as the capture screen said.
+          EXPECT_EQ(check.repairedWithout, kSlackWire) << "trial " << t.id;
+          EXPECT_FALSE(check.repairedPoses.empty()) << "trial " << t.id;
         } else {
           ++storedClean;
           EXPECT_TRUE(check.faults.empty())

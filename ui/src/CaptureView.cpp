@@ -24,6 +24,11 @@ void setVerdict(QLabel* label, const QString& text, bool ok) {
 
 bool hasFault(const TrialQuality& q) { return q.imu && q.imu->available && !q.imu->faults.empty(); }
 
+// The fault's samples all re-solved without the faulty wire: nothing is left out.
+bool repairedWhole(const TrialQuality& q) {
+  return hasFault(q) && q.imu->repairedSamples > 0 && q.imu->excludedSamples == 0;
+}
+
 }  // namespace
 
 CaptureView::CaptureView(QWidget* parent) : QWidget(parent) {
@@ -329,8 +334,15 @@ void CaptureView::accept() {
                 .arg(QLocale().toString(m_quality.rangeCovered_deg, 'f', 0));
   // Accepted with a fault: the step keeps saying so.
   if (hasFault(m_quality)) {
-    m_steps[m_current].summary += QStringLiteral(" · ") + tr("IMU fault, %n sample(s) left out", "",
-                                                             m_quality.imu->excludedSamples);
+    const ImuCheck& imu = *m_quality.imu;
+    QStringList what;
+    if (imu.repairedSamples > 0)
+      what << tr("wire %1 left out of %n sample(s)", "", imu.repairedSamples)
+                  .arg(imu.repairedWithout);
+    if (imu.excludedSamples > 0 || imu.repairedSamples == 0)
+      what << tr("%n sample(s) left out", "", imu.excludedSamples);
+    m_steps[m_current].summary +=
+        QStringLiteral(" · ") + tr("IMU fault: %1").arg(what.join(QStringLiteral(", ")));
   }
   emit acceptRequested(m_current);
   ++m_current;
@@ -411,7 +423,13 @@ void CaptureView::refresh() {
         m_state->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
         break;
       case StepState::Review:
-        if (m_hasQuality && hasFault(m_quality)) {
+        if (m_hasQuality && repairedWhole(m_quality)) {
+          m_state->setText(
+              tr("The IMUs found a fault on wire %1: redo the trial (check the wire first), or "
+                 "accept it and the analysis solves those samples from the six other wires.")
+                  .arg(m_quality.imu->repairedWithout));
+          m_state->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
+        } else if (m_hasQuality && hasFault(m_quality)) {
           m_state->setText(
               tr("The IMUs found a fault in this trial: redo it (check the wire or the base "
                  "strap first), or accept it and the analysis leaves the flagged samples out."));
@@ -431,7 +449,9 @@ void CaptureView::refresh() {
   m_stop->setEnabled(running && state == StepState::Recording);
   m_accept->setEnabled(running && state == StepState::Review);
   m_accept->setText(
-      state == StepState::Review && m_hasQuality && hasFault(m_quality)
+      state == StepState::Review && m_hasQuality && repairedWhole(m_quality)
+          ? tr("&Accept, re-solved without wire %1").arg(m_quality.imu->repairedWithout)
+      : state == StepState::Review && m_hasQuality && hasFault(m_quality)
           ? tr("&Accept without %n flagged sample(s)", "", m_quality.imu->excludedSamples)
           : tr("&Accept trial"));
   m_redo->setEnabled(running && state == StepState::Review);
@@ -475,9 +495,15 @@ void CaptureView::refresh() {
     } else {
       QStringList faults;
       for (const ImuFaultView& f : q.imu->faults) faults << faultText(f);
+      QStringList use;
+      if (q.imu->repairedSamples > 0)
+        use << tr("%n sample(s) re-solved without wire %1", "", q.imu->repairedSamples)
+                   .arg(q.imu->repairedWithout);
+      if (q.imu->excludedSamples > 0 || q.imu->repairedSamples == 0)
+        use << tr("%n sample(s) left out of the analysis", "", q.imu->excludedSamples);
       setVerdict(m_imu,
                  faults.join(QStringLiteral("; ")) + QStringLiteral(" — ") +
-                     tr("%n sample(s) left out of the analysis", "", q.imu->excludedSamples),
+                     use.join(QStringLiteral(", ")),
                  false);
     }
   } else if (state != StepState::Recording) {

@@ -101,7 +101,11 @@ struct ImuCheck {
   bool available = false;
   QString reason;  // why not checked (the core's one line), when not available
   int checkedSamples = 0;
-  int excludedSamples = 0;
+  int excludedSamples = 0;  // left out of the analysis
+  // Used with their pose solved again without the faulty wire (device/WireRepair.h): a named
+  // slack or snag on a wire the six others can replace.
+  int repairedSamples = 0;
+  QString repairedWithout;  // that wire's id; empty when nothing is re-solved
   std::vector<ImuFaultView> faults;
   bool clean() const { return available && faults.empty(); }
 };
