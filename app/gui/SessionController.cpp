@@ -334,6 +334,8 @@ void SessionController::checkRecordsContent() {
   });
   const storage::DatabaseConfig config = m_databaseConfig;
   m_contentCheck.setFuture(QtConcurrent::run([config] {
+    // Batch work: at start-up it reads every sealed row while the window first shows.
+    runBelowGuiPriority();
     storage::OpenReport report;
     const auto db = openReadOnly(config, &report);
     if (!db) {
