@@ -465,7 +465,7 @@ void LinkWorker::finishCollecting(std::optional<std::uint64_t> end_us) {
   trial.quality = judge(m_poses, m_residuals);
   // The count on screen is the count stored: every sample handed to the writer.
   trial.quality.samples = static_cast<int>(m_samplesCollected);
-  trial.quality.imu = checkImus();
+  trial.quality.imu = checkImus(true);
   if (trial.kind == ui::TrialKind::Neutral && !m_poses.empty()) {
     std::vector<kinematics::PlatformPoints> points;
     points.reserve(m_poses.size());
@@ -503,7 +503,7 @@ ui::TrialQuality LinkWorker::judge(const std::vector<analysis::LabelledPose>& po
   return q;
 }
 
-ui::ImuCheck LinkWorker::checkImus() const {
+ui::ImuCheck LinkWorker::checkImus(bool whatTheAnalysisDoes) const {
   // The documented wire noise, the device's default EWMA weight and the calibration's gyro
   // biases: the options the session analysis checks the stored trial with
   // (session/TrialImuCheck.h), so that the samples left out here are the ones it leaves out.
@@ -515,11 +515,13 @@ ui::ImuCheck LinkWorker::checkImus() const {
   out.checkedSamples = check.samples;
   // What the analysis does with the trial's samples: re-solves a named wire's samples from the
   // six others where they fix the pose, leaves out the rest of what the check flagged.
-  const device::WireRepair repair = device::repairNamedWire(m_profile, m_checkSamples, check);
-  out.excludedSamples = repair.leftOut;
-  out.repairedSamples = repair.repaired;
-  if (repair.repaired > 0 && repair.wire >= 0 && repair.wire < device::kSensorCount)
-    out.repairedWithout = m_profile.sensors[static_cast<std::size_t>(repair.wire)].id;
+  if (whatTheAnalysisDoes) {
+    const device::WireRepair repair = device::repairNamedWire(m_profile, m_checkSamples, check);
+    out.excludedSamples = repair.leftOut;
+    out.repairedSamples = repair.repaired;
+    if (repair.repaired > 0 && repair.wire >= 0 && repair.wire < device::kSensorCount)
+      out.repairedWithout = m_profile.sensors[static_cast<std::size_t>(repair.wire)].id;
+  }
   if (m_checkSamples.empty()) return out;
   const auto last = static_cast<int>(m_checkSamples.size()) - 1;
   const auto timeOf = [&](int i) {
@@ -564,7 +566,7 @@ void LinkWorker::publish() {
   if (m_collecting) {
     emit trialRecording(static_cast<int>(m_samplesCollected), m_lastTime_s - m_collectStart_s);
     if (m_liveCheckClock.isValid() && m_liveCheckClock.elapsed() >= kLiveCheckInterval_ms) {
-      emit trialImuCheck(checkImus());
+      emit trialImuCheck(checkImus(false));
       m_liveCheckClock.restart();
     }
   }

@@ -166,7 +166,10 @@ class LinkWorker : public QObject {
   std::vector<device::CrossCheckSample> m_checkSamples;
   device::CrossCheckOptions m_checkOptions;
   QElapsedTimer m_liveCheckClock;
-  ui::ImuCheck checkImus() const;
+  // The IMU check of the trial so far. `whatTheAnalysisDoes`: also which samples the analysis
+  // re-solves or leaves out (device::repairNamedWire), for the trial's end; the live check shows
+  // the faults alone and skips that solve.
+  ui::ImuCheck checkImus(bool whatTheAnalysisDoes) const;
 
   // The wizards' steady readings and the simulated fixtures (kept across simulator restarts).
   bool m_steadyOn = false;
