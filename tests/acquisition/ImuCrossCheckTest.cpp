@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <optional>
 
+#include "StudySize.h"
 #include "turmell/acquisition/CrossCheckInput.h"
 #include "turmell/acquisition/Pipeline.h"
 #include "turmell/acquisition/SimulatedDevice.h"
@@ -84,14 +85,8 @@ bool named(const device::ImuCrossCheck& c, InjectedFault fault, int sensor) {
   return false;
 }
 
-int trialsPerCondition(int fallback) {
-  // TURMELL_IMU_TRIALS=N runs the documented, longer study (docs/device.md).
-  if (const char* v = std::getenv("TURMELL_IMU_TRIALS")) {
-    const int n = std::atoi(v);
-    if (n > 0) return n;
-  }
-  return fallback;
-}
+// TURMELL_IMU_TRIALS=N runs the documented, longer study (docs/device.md).
+constexpr const char* kTrialsVariable = "TURMELL_IMU_TRIALS";
 
 struct Rate {
   int hits = 0, trials = 0;
@@ -125,7 +120,7 @@ Rate detectionRate(InjectedFault fault, int trials, std::uint64_t seedBase) {
 }
 
 TEST(ImuCrossCheck, CleanTrialsRaiseNoFault) {
-  const int trials = trialsPerCondition(16);
+  const int trials = test::studySize(kTrialsVariable, 16);
   Rate alarms;
   double maxStatistic = 0.0;
   for (int i = 0; i < trials; ++i) {
@@ -150,17 +145,17 @@ TEST(ImuCrossCheck, CleanTrialsRaiseNoFault) {
 }
 
 TEST(ImuCrossCheck, NamesASlackWire) {
-  const Rate r = detectionRate(InjectedFault::Slack, trialsPerCondition(7), 2000);
+  const Rate r = detectionRate(InjectedFault::Slack, test::studySize(kTrialsVariable, 7), 2000);
   EXPECT_GE(r.fraction(), 0.95);
 }
 
 TEST(ImuCrossCheck, NamesASnaggedWire) {
-  const Rate r = detectionRate(InjectedFault::Snag, trialsPerCondition(7), 3000);
+  const Rate r = detectionRate(InjectedFault::Snag, test::studySize(kTrialsVariable, 7), 3000);
   EXPECT_GE(r.fraction(), 0.95);
 }
 
 TEST(ImuCrossCheck, FindsASlippingBase) {
-  const Rate r = detectionRate(InjectedFault::BaseSlip, trialsPerCondition(8), 4000);
+  const Rate r = detectionRate(InjectedFault::BaseSlip, test::studySize(kTrialsVariable, 8), 4000);
   EXPECT_GE(r.fraction(), 0.95);
 }
 

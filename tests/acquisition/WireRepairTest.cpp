@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "StudySize.h"
 #include "turmell/acquisition/CrossCheckInput.h"
 #include "turmell/acquisition/Pipeline.h"
 #include "turmell/acquisition/SimulatedDevice.h"
@@ -85,13 +86,8 @@ Error usedPoseError(const Trial& t, const std::vector<device::SampleUse>& use,
   return e;
 }
 
-int studyTrials(int fallback) {
-  if (const char* v = std::getenv("TURMELL_REPAIR_TRIALS")) {
-    const int n = std::atoi(v);
-    if (n > 0) return n;
-  }
-  return fallback;
-}
+// TURMELL_REPAIR_TRIALS=N runs the documented, longer study per wire (docs/device.md).
+constexpr const char* kTrialsVariable = "TURMELL_REPAIR_TRIALS";
 
 struct Tally {
   Error clean, all, excluded, repaired[3];
@@ -150,7 +146,7 @@ void tally(Tally& t, const Trial& clean, const Trial& f) {
 // within 1.5× of the clean trial's error; where they do not it refuses, and never leaves out
 // more than the exclusion.
 TEST(WireRepair, ResolvedPosesOfANamedWireStayNearTheCleanTrials) {
-  const int perWire = studyTrials(1);
+  const int perWire = test::studySize(kTrialsVariable, 1);
   const InjectedFault faults[] = {InjectedFault::Slack, InjectedFault::Snag};
   Tally tallies[2][device::kSensorCount];
   for (int wire = 0; wire < device::kSensorCount; ++wire) {

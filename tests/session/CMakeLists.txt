@@ -16,6 +16,6 @@ target_include_directories(session_progress_tests PRIVATE "${PROJECT_SOURCE_DIR}
 # session of the same seed; and a measurement of the IMU rotation fused into the pose (printed
 # only).
 turmell_add_test(session_imu_tests
-  SOURCES ImuExclusionTest.cpp ImuFusionStudyTest.cpp TrialCheckCacheTest.cpp
+  SOURCES FaultedSession.h ImuExclusionTest.cpp ImuFusionStudyTest.cpp TrialCheckCacheTest.cpp
   LIBS Turmell::report
   TIMEOUT 900)

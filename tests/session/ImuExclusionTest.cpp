@@ -20,6 +20,8 @@
 #include <numbers>
 #include <vector>
 
+#include "FaultedSession.h"
+#include "StudySize.h"
 #include "turmell/acquisition/SimulatedDevice.h"
 #include "turmell/report/C3dExport.h"
 #include "turmell/session/DemoSession.h"
@@ -28,27 +30,6 @@
 
 namespace turmell::session {
 namespace {
-
-// A demo session (left ankle, the demo's default) with an optional fault, in a database file of
-// its own.
-struct FaultedSession {
-  QTemporaryDir dir;
-  std::unique_ptr<storage::Database> db;
-  std::unique_ptr<storage::ClinicalRecords> records;
-  DemoOutcome demo;
-
-  FaultedSession(std::uint64_t seed, acquisition::InjectedFault kind, int sensor = 0,
-                 storage::TrialKind where = storage::TrialKind::Flexion) {
-    db = storage::Database::open(storage::DatabaseConfig::sqlite(dir.filePath("s.sqlite")));
-    records = std::make_unique<storage::ClinicalRecords>(*db);
-    DemoOptions o;
-    o.seed = seed;
-    o.fault.kind = kind;
-    o.fault.sensor = sensor;
-    o.faultTrial = where;
-    demo = runDemoSession(*records, o);
-  }
-};
 
 double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::clamp(std::abs(a.normalized().dot(b.normalized())), 0.0, 1.0)) * 180.0 /
@@ -214,13 +195,7 @@ TEST(ImuExclusion, ATrialWithoutImuDataIsUsedWholeAndSaysSo) {
 }
 
 // TURMELL_IMU_SESSION_SEEDS=N runs the documented study over N seeds (docs/device.md).
-int sessionSeeds(int fallback) {
-  if (const char* v = std::getenv("TURMELL_IMU_SESSION_SEEDS")) {
-    const int n = std::atoi(v);
-    if (n > 0) return n;
-  }
-  return fallback;
-}
+constexpr const char* kSeedsVariable = "TURMELL_IMU_SESSION_SEEDS";
 
 double rms(const std::vector<double>& v) {
   double sum = 0.0;
@@ -239,7 +214,7 @@ double rms(const std::vector<double>& v) {
 // target for the wire faults on both axes and, for the slip, ST within 1.5×, TC within 2.5× and
 // at least three times smaller than with the stored poses (15.7× the clean error).
 TEST(ImuExclusion, AxisErrorAfterExcludingAFlaggedFaultStaysNearTheCleanSessions) {
-  const int seeds = sessionSeeds(2);
+  const int seeds = test::studySize(kSeedsVariable, 2);
   const struct {
     acquisition::InjectedFault kind;
     int sensor;

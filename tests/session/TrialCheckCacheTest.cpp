@@ -6,37 +6,20 @@
 #include <QElapsedTimer>
 #include <QSqlError>
 #include <QSqlQuery>
-#include <QTemporaryDir>
 #include <cstdio>
-#include <memory>
 
-#include "turmell/session/DemoSession.h"
+#include "FaultedSession.h"
 #include "turmell/session/TrialImuCheck.h"
-#include "turmell/storage/Database.h"
 
 namespace turmell::session {
 namespace {
 
-struct StoredDemo {
-  QTemporaryDir dir;
-  std::unique_ptr<storage::Database> db;
-  std::unique_ptr<storage::ClinicalRecords> records;
-  DemoOutcome demo;
-
-  explicit StoredDemo(std::uint64_t seed) {
-    db = storage::Database::open(storage::DatabaseConfig::sqlite(dir.filePath("s.sqlite")));
-    records = std::make_unique<storage::ClinicalRecords>(*db);
-    DemoOptions o;
-    o.seed = seed;
-    demo = runDemoSession(*records, o);
-  }
-
-  qint64 trialOf(storage::TrialKind kind) const {
-    for (const storage::Trial& t : records->trialsOfSession(demo.sessionId))
-      if (t.kind == kind && t.status == storage::TrialStatus::Complete) return t.id;
-    return 0;
-  }
-};
+// The first complete trial of `kind` in the demo session, 0 when there is none.
+qint64 trialOf(const FaultedSession& s, storage::TrialKind kind) {
+  for (const storage::Trial& t : s.records->trialsOfSession(s.demo.sessionId))
+    if (t.kind == kind && t.status == storage::TrialStatus::Complete) return t.id;
+  return 0;
+}
 
 void expectSameCheck(const StoredTrialCheck& a, const StoredTrialCheck& b) {
   EXPECT_EQ(a.available, b.available);
@@ -50,12 +33,14 @@ void expectSameCheck(const StoredTrialCheck& a, const StoredTrialCheck& b) {
     EXPECT_EQ(a.storedFaults[i].sensorId, b.storedFaults[i].sensorId);
   }
   EXPECT_EQ(device::toJson(a.profile), device::toJson(b.profile));
+  EXPECT_EQ(a.repairedWithout, b.repairedWithout);
+  EXPECT_EQ(a.repairedPoses.size(), b.repairedPoses.size());
 }
 
 TEST(TrialCheckCache, ATrialReadAgainGivesTheCheckAFreshComputationGives) {
-  StoredDemo s(21);
+  FaultedSession s(21, acquisition::InjectedFault::None);
   ASSERT_TRUE(s.demo.ok()) << s.demo.error.toStdString();
-  const qint64 trial = s.trialOf(storage::TrialKind::Flexion);
+  const qint64 trial = trialOf(s, storage::TrialKind::Flexion);
   ASSERT_GT(trial, 0);
   // Options no other caller uses, equivalent to the defaults for an 8 s trial: a cache miss, so
   // computed here.
@@ -78,9 +63,9 @@ TEST(TrialCheckCache, ATrialReadAgainGivesTheCheckAFreshComputationGives) {
 }
 
 TEST(TrialCheckCache, AStoredSampleChangedIsCheckedAnew) {
-  StoredDemo s(22);
+  FaultedSession s(22, acquisition::InjectedFault::None);
   ASSERT_TRUE(s.demo.ok()) << s.demo.error.toStdString();
-  const qint64 trial = s.trialOf(storage::TrialKind::Inversion);
+  const qint64 trial = trialOf(s, storage::TrialKind::Inversion);
   ASSERT_GT(trial, 0);
   const StoredTrialCheck before = checkStoredTrial(*s.records, trial);
   ASSERT_TRUE(before.available) << before.reason.toStdString();
@@ -104,9 +89,9 @@ TEST(TrialCheckCache, AStoredSampleChangedIsCheckedAnew) {
 }
 
 TEST(TrialCheckCache, OtherOptionsAreCheckedWithThoseOptions) {
-  StoredDemo s(23);
+  FaultedSession s(23, acquisition::InjectedFault::None);
   ASSERT_TRUE(s.demo.ok()) << s.demo.error.toStdString();
-  const qint64 trial = s.trialOf(storage::TrialKind::Flexion);
+  const qint64 trial = trialOf(s, storage::TrialKind::Flexion);
   ASSERT_GT(trial, 0);
   const StoredTrialCheck usual = checkStoredTrial(*s.records, trial);
   ASSERT_TRUE(usual.available) << usual.reason.toStdString();
