@@ -19,6 +19,9 @@ add_executable(turmell-cli
   CalibrateCommand.cpp
   DemoCommand.cpp
   ReportCommand.cpp
-  ProgressCommand.cpp)
+  ProgressCommand.cpp
+  SignIn.h
+  SignIn.cpp
+  AccountCommand.cpp)
 turmell_target_settings(turmell-cli)
 target_link_libraries(turmell-cli PRIVATE Turmell::core Turmell::report)

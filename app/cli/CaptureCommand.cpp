@@ -11,6 +11,7 @@
 #include "CliCommon.h"
 #include "Commands.h"
 #include "FaultOptions.h"
+#include "SignIn.h"
 #include "turmell/acquisition/DeviceLink.h"
 #include "turmell/acquisition/SerialTransport.h"
 #include "turmell/acquisition/SimulatedTransport.h"
@@ -66,6 +67,8 @@ int runCapture(const QStringList& arguments) {
                      "names a fault (default: keep it; the fit leaves out the flagged samples)."));
   parser.addOptions(
       {simulate, port, database, patient, side, trial, seconds, examiner, pose, excludeFaulted});
+  const SignInOptions signInOptions = signInOptionSpecs();
+  parser.addOptions({signInOptions.user, signInOptions.passwordFile});
   if (auto exit = parseOptionsOrExit(parser, arguments, command)) return *exit;
 
   if (parser.isSet(simulate) == parser.isSet(port)) {
@@ -115,6 +118,18 @@ int runCapture(const QStringList& arguments) {
   if (!db) {
     printError(command, report.message);
     return kExitDataError;
+  }
+  if (auto exit = signIn(parser, signInOptions, *db, command, storage::Permission::Measure))
+    return *exit;
+  if (!parser.isSet(simulate)) {
+    storage::AccessMode mode = storage::AccessMode::Unprotected;
+    if (auto exit = accessModeOf(*db, command, &mode)) return *exit;
+    if (mode == storage::AccessMode::SingleUser) {
+      printError(command, QStringLiteral("%1 is a demo database, for simulated sessions only: "
+                                         "measure patients in a database with accounts")
+                              .arg(config.describe()));
+      return kExitDataError;
+    }
   }
   storage::ClinicalRecords records(*db);
 

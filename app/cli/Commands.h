@@ -21,5 +21,6 @@ int runDemo(const QStringList& arguments);
 int runReport(const QStringList& arguments);
 int runProgress(const QStringList& arguments);
 int runCalibrate(const QStringList& arguments);
+int runAccount(const QStringList& arguments);
 
 }  // namespace turmell::cli

@@ -10,8 +10,11 @@
 #include <optional>
 #include <vector>
 
+#include <QFileInfo>
+
 #include "CliCommon.h"
 #include "Commands.h"
+#include "SignIn.h"
 #include "turmell/session/TrialImuCheck.h"
 #include "turmell/storage/AuditLog.h"
 #include "turmell/storage/Backup.h"
@@ -94,6 +97,8 @@ int runCheck(const QStringList& arguments) {
   const QCommandLineOption database = databaseOptionWithDefault();
   const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
   parser.addOptions({database, json});
+  const SignInOptions signInOptions = signInOptionSpecs();
+  parser.addOptions({signInOptions.user, signInOptions.passwordFile});
   if (auto exit = parseOrExit(parser, arguments, command)) return *exit;
   if (!parser.positionalArguments().isEmpty()) {
     printError(
@@ -119,6 +124,10 @@ int runCheck(const QStringList& arguments) {
     printError(command, report.message);
     return kExitDataError;
   }
+  if (auto exit = signIn(parser, signInOptions, *db, command, storage::Permission::Administer))
+    return *exit;
+  storage::AccessMode access = storage::AccessMode::Unprotected;
+  if (auto exit = accessModeOf(*db, command, &access)) return *exit;
 
   QString integrity = QStringLiteral("ok");
   if (db->backend() == storage::Backend::Sqlite) {
@@ -205,19 +214,27 @@ int runCheck(const QStringList& arguments) {
         {QStringLiteral("audit_unsealed"), chain.unsealed},
         {QStringLiteral("audit_head"), chain.headHash},
         {QStringLiteral("content"), contentJson},
+        {QStringLiteral("access"), storage::toString(access)},
         {QStringLiteral("trials"), list},
         {QStringLiteral("sessions"), sessionsJson(sessions)}};
     printOut(QJsonDocument(out).toJson(QJsonDocument::Indented));
   } else {
-    QString text = QStringLiteral(
-                       "database: %1\nschema version: %2\nintegrity: %3\naudit "
-                       "chain: %4 (%5 entries, %6 not yet sealed, head %7)\n")
-                       .arg(config.describe())
-                       .arg(db->schemaVersion())
-                       .arg(integrity, chain.ok ? QStringLiteral("ok") : chain.message)
-                       .arg(chain.sealed)
-                       .arg(chain.unsealed)
-                       .arg(chain.headHash.left(16));
+    QString text =
+        QStringLiteral(
+            "database: %1\naccess: %8\nschema version: %2\nintegrity: %3\naudit "
+            "chain: %4 (%5 entries, %6 not yet sealed, head %7)\n")
+            .arg(config.describe())
+            .arg(db->schemaVersion())
+            .arg(integrity, chain.ok ? QStringLiteral("ok") : chain.message)
+            .arg(chain.sealed)
+            .arg(chain.unsealed)
+            .arg(chain.headHash.left(16))
+            .arg(access == storage::AccessMode::Unprotected
+                     ? QStringLiteral("unprotected (no accounts: anyone who can open it can read "
+                                      "and change it)")
+                 : access == storage::AccessMode::SingleUser
+                     ? QStringLiteral("single-user (a demo database)")
+                     : QStringLiteral("accounts"));
     if (!contentCheckable || !content.error.isEmpty()) {
       text += QStringLiteral("content: not checked (%1)\n")
                   .arg(contentJson.value(QStringLiteral("reason")).toString());
@@ -292,6 +309,8 @@ int runBackupOrRestore(const QStringList& arguments, bool restore) {
   const QCommandLineOption file(restore ? QStringLiteral("from") : QStringLiteral("to"),
                                 QStringLiteral("The backup file."), QStringLiteral("FILE"));
   parser.addOptions({database, file});
+  const SignInOptions signInOptions = signInOptionSpecs();
+  parser.addOptions({signInOptions.user, signInOptions.passwordFile});
   if (auto exit = parseOrExit(parser, arguments, command)) return *exit;
   if (!parser.isSet(file)) {
     printError(command, QStringLiteral("--%1 FILE is required").arg(file.names().first()));
@@ -303,6 +322,27 @@ int runBackupOrRestore(const QStringList& arguments, bool restore) {
   if (config.backend != storage::Backend::Sqlite) {
     printError(command, QStringLiteral("PostgreSQL databases are backed up with pg_dump"));
     return kExitUsage;
+  }
+  // An administrator's: of the database backed up or restored over, else (a database that is
+  // gone or cannot be opened: what a restore is for) of the backup restored. A file that opens
+  // as neither is left to the backup's own checks, which refuse it.
+  {
+    storage::OpenOptions readOnly;
+    readOnly.readOnly = true;
+    readOnly.migrate = false;
+    readOnly.recoverInterrupted = false;
+    readOnly.backupBeforeMigration = false;
+    readOnly.checkIntegrity = false;
+    QStringList candidates{config.sqlitePath};
+    if (restore) candidates << parser.value(file);
+    for (const QString& path : candidates) {
+      if (!QFileInfo(path).isFile()) continue;
+      auto db = storage::Database::open(storage::DatabaseConfig::sqlite(path), readOnly);
+      if (!db) continue;
+      if (auto exit = signIn(parser, signInOptions, *db, command, storage::Permission::Administer))
+        return *exit;
+      break;
+    }
   }
   const storage::BackupReport r =
       restore ? storage::restoreDatabase(parser.value(file), config.sqlitePath)

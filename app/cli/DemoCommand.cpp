@@ -8,6 +8,7 @@
 #include "CliCommon.h"
 #include "Commands.h"
 #include "FaultOptions.h"
+#include "SignIn.h"
 #include "turmell/analysis/ClinicalSummary.h"
 #include "turmell/session/DemoSession.h"
 #include "turmell/session/PatientProgress.h"
@@ -172,6 +173,8 @@ int runDemo(const QStringList& arguments) {
                                       "that kind"));
   parser.addOptions({database, patient, side, seed, examiner, visits, json, fault.fault,
                      fault.sensor, fault.trial});
+  const SignInOptions signInOptions = signInOptionSpecs();
+  parser.addOptions({signInOptions.user, signInOptions.passwordFile});
   if (auto exit = parseOptionsOrExit(parser, arguments, command)) return *exit;
   if (auto exit = requireOptions(parser, {&database}, command)) return *exit;
 
@@ -245,6 +248,22 @@ int runDemo(const QStringList& arguments) {
     printError(command, report.message);
     return kExitDataError;
   }
+  // A new database made by the demo is a demo database: its one account is the documented demo
+  // administrator, and commands use it without signing in while it stays the only one
+  // (storage/Accounts.h, docs/security.md).
+  if (report.foundVersion == 0) {
+    QString error;
+    if (!storage::addAccount(
+            *db,
+            {QString::fromLatin1(storage::kDemoAccountName), QStringLiteral("Demo administrator"),
+             storage::Role::Administrator, QByteArray(storage::kDemoAccountPassword), true},
+            &error)) {
+      printError(command, QStringLiteral("cannot create the demo account: %1").arg(error));
+      return kExitDataError;
+    }
+  }
+  if (auto exit = signIn(parser, signInOptions, *db, command, storage::Permission::Measure))
+    return *exit;
   storage::ClinicalRecords records(*db);
   const QString where =
       config.backend == storage::Backend::Sqlite ? config.sqlitePath : parser.value(database);

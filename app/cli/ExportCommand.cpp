@@ -5,6 +5,7 @@
 
 #include "CliCommon.h"
 #include "Commands.h"
+#include "SignIn.h"
 #include "turmell/Version.h"
 #include "turmell/io/Csv.h"
 #include "turmell/io/SafeFile.h"
@@ -101,6 +102,8 @@ int runExport(const QStringList& arguments) {
       QStringLiteral("With --osim: the OpenSim 4.x model (.osim) to start from."),
       QStringLiteral("FILE"));
   parser.addOptions({osim, osimModel});
+  const SignInOptions signInOptions = signInOptionSpecs();
+  parser.addOptions({signInOptions.user, signInOptions.passwordFile});
   if (auto exit = parseOrExit(parser, arguments, command)) return *exit;
   if (auto exit = requireOptions(parser, {&session}, command)) return *exit;
   qint64 sessionId = 0;
@@ -133,12 +136,18 @@ int runExport(const QStringList& arguments) {
   storage::DatabaseConfig config;
   if (auto exit = databaseOption(parser, database, command, DatabaseFile::MustExist, &config))
     return *exit;
+  config.actor = QStringLiteral("turmell-cli export");
   storage::OpenReport report;
   auto db = storage::Database::open(config, &report);
   if (!db) {
     printError(command, report.message);
     return kExitDataError;
   }
+  // Identifiable exports for clinicians and administrators; researchers get pseudonymised ones.
+  if (auto exit = signIn(parser, signInOptions, *db, command,
+                         parser.isSet(pseudonymise) ? storage::Permission::ExportPseudonymised
+                                                    : storage::Permission::ReadIdentifiable))
+    return *exit;
   storage::ClinicalRecords records(*db);
   const auto s = records.session(sessionId);
   if (!s) {

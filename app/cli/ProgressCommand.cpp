@@ -6,6 +6,7 @@
 
 #include "CliCommon.h"
 #include "Commands.h"
+#include "SignIn.h"
 #include "turmell/session/PatientProgress.h"
 #include "turmell/storage/ClinicalRecords.h"
 #include "turmell/storage/Database.h"
@@ -215,6 +216,8 @@ int runProgress(const QStringList& arguments) {
       QStringLiteral("DEG"));
   const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
   parser.addOptions({database, patient, side, romRepeatability, angleRepeatability, json});
+  const SignInOptions signInOptions = signInOptionSpecs();
+  parser.addOptions({signInOptions.user, signInOptions.passwordFile});
   if (auto exit = parseOptionsOrExit(parser, arguments, command)) return *exit;
   if (auto exit = requireOptions(parser, {&database, &patient}, command)) return *exit;
 
@@ -249,6 +252,9 @@ int runProgress(const QStringList& arguments) {
     printError(command, report.message);
     return kExitDataError;
   }
+  if (auto exit =
+          signIn(parser, signInOptions, *db, command, storage::Permission::ReadIdentifiable))
+    return *exit;
   storage::ClinicalRecords records(*db);
   QString error;
   const std::optional<storage::Patient> found = findPatient(records, who, &error);

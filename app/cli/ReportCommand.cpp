@@ -5,6 +5,7 @@
 
 #include "CliCommon.h"
 #include "Commands.h"
+#include "SignIn.h"
 #include "turmell/Version.h"
 #include "turmell/report/ProgressReport.h"
 #include "turmell/report/ReportData.h"
@@ -103,6 +104,8 @@ int runReport(const QStringList& arguments) {
       QStringLiteral("FILE"));
   parser.addOptions(
       {database, session, progress, patient, side, format, language, samples, out, clinic, logo});
+  const SignInOptions signInOptions = signInOptionSpecs();
+  parser.addOptions({signInOptions.user, signInOptions.passwordFile});
   if (auto exit = parseOptionsOrExit(parser, arguments, command)) return *exit;
   const bool progressReport = parser.isSet(progress);
   if (progressReport) {
@@ -191,6 +194,9 @@ int runReport(const QStringList& arguments) {
     printError(command, openReport.message);
     return kExitDataError;
   }
+  if (auto exit =
+          signIn(parser, signInOptions, *db, command, storage::Permission::ReadIdentifiable))
+    return *exit;
   storage::ClinicalRecords records(*db);
   QString error;
   if (progressReport)

@@ -54,6 +54,8 @@ const std::vector<Subcommand>& subcommands() {
        turmell::cli::runReport},
       {"progress", "one patient's results over visits: changes, left against right",
        turmell::cli::runProgress},
+      {"account", "the accounts of a records database: add, list, disable, passwd",
+       turmell::cli::runAccount},
   };
   return table;
 }

@@ -12,6 +12,11 @@ add_dependencies(cli_tests turmell-cli)
 turmell_add_test(storage_cli_tests SOURCES CliRunner.h DbCliTest.cpp ProgressCliTest.cpp
   LIBS Turmell::core)
 add_dependencies(storage_cli_tests turmell-cli)
+
+# account, and the sign-in of every command that reads or changes clinical data (issue 18).
+turmell_add_test(account_cli_tests SOURCES CliRunner.h AccountCliTest.cpp LIBS Turmell::core
+  TIMEOUT 600)
+add_dependencies(account_cli_tests turmell-cli)
 target_include_directories(storage_cli_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 
 # demo, and export --poses -> fit reproducing the stored result.

@@ -3,6 +3,7 @@
 #include <QCryptographicHash>
 #include <QDateTime>
 #include <QJsonDocument>
+#include <QRegularExpression>
 #include <QSqlQuery>
 
 #include "SqlUtil.h"
@@ -55,6 +56,26 @@ bool appendAuditEvent(QSqlDatabase& connection, const AuditEvent& event, QString
   q.addBindValue(event.operation);
   q.addBindValue(QString::fromUtf8(QJsonDocument(event.newValues).toJson(QJsonDocument::Compact)));
   return sql::execPrepared(q, error);
+}
+
+ActorParts parseActor(const QString& who) {
+  // Database::actor: the context may contain anything, the rest is ours; match from the end.
+  static const QRegularExpression form(QStringLiteral(
+      "^(.*) — (?:account (\\S+) \\((\\w+)\\)|no account), OS user (.*) on (\\S*) \\(Turmell "
+      "([^)]*)\\)$"));
+  ActorParts parts;
+  const QRegularExpressionMatch m = form.match(who);
+  if (!m.hasMatch()) {
+    parts.context = who;
+    return parts;
+  }
+  parts.context = m.captured(1);
+  parts.account = m.captured(2);
+  parts.role = m.captured(3);
+  parts.osUser = m.captured(4);
+  parts.host = m.captured(5);
+  parts.version = m.captured(6);
+  return parts;
 }
 
 QString chainHash(const AuditEntry& e, const QString& prevHash) {

@@ -4,7 +4,13 @@
 find_package(SQLite3 REQUIRED)
 target_include_directories(turmell_core PRIVATE ${SQLite3_INCLUDE_DIRS})
 target_link_libraries(turmell_core PRIVATE ${SQLite3_LIBRARIES})
+# Account passwords: libsodium's Argon2id (storage/Accounts.h).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SODIUM REQUIRED libsodium)
+target_include_directories(turmell_core PRIVATE ${SODIUM_INCLUDE_DIRS})
+target_link_libraries(turmell_core PRIVATE ${SODIUM_LINK_LIBRARIES})
 target_sources(turmell_core PRIVATE
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/Accounts.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/AuditLog.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/Backup.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/CalibrationInUse.h
@@ -16,6 +22,7 @@ target_sources(turmell_core PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/Pseudonym.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/Records.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/SearchText.h
+  Accounts.cpp
   AuditLog.cpp
   Backup.cpp
   CalibrationInUse.cpp

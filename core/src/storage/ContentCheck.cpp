@@ -130,7 +130,7 @@ ContentReport checkContent(Database& db) {
       out.error = QStringLiteral("cannot read the audit log: %1").arg(sql::errorText(q));
       return out;
     }
-    const QStringList& content = schema::contentTables();
+    const QStringList content = schema::contentTables(db.schemaVersion());
     while (q.next()) {
       const QString table = q.value(3).toString();
       const qint64 row = q.value(4).toLongLong();
@@ -144,7 +144,7 @@ ContentReport checkContent(Database& db) {
     }
   }
 
-  for (const QString& table : schema::contentTables()) {
+  for (const QString& table : schema::contentTables(db.schemaVersion())) {
     std::map<qint64, QString> rows;
     {
       QSqlQuery q(c);

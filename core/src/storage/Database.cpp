@@ -20,6 +20,7 @@
 #include "turmell/storage/ContentCheck.h"
 
 #ifdef Q_OS_UNIX
+#include <pwd.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -58,7 +59,13 @@ qint64 currentPid() {
 #endif
 }
 
-QString defaultActor() {
+// The operating-system user running Turmell: the password database's name of the effective
+// user (not $USER, which any caller can set), else the environment's.
+QString osUser() {
+#ifdef Q_OS_UNIX
+  if (const passwd* pw = ::getpwuid(::geteuid()); pw && pw->pw_name && *pw->pw_name)
+    return QString::fromLocal8Bit(pw->pw_name);
+#endif
   QString user = qEnvironmentVariable("USER");
   if (user.isEmpty()) user = qEnvironmentVariable("USERNAME");
   if (user.isEmpty()) user = QStringLiteral("unknown user");
@@ -332,8 +339,14 @@ Database::~Database() {
 }
 
 QString Database::actor() const {
-  const QString who = m_config.actor.isEmpty() ? defaultActor() : m_config.actor;
-  return QStringLiteral("%1 (Turmell %2)").arg(who, QLatin1String(kVersion));
+  const QString user = osUser();
+  const QString context = m_config.actor.isEmpty() ? user : m_config.actor;
+  const QString account =
+      m_config.account.isEmpty()
+          ? QStringLiteral("no account")
+          : QStringLiteral("account %1 (%2)").arg(m_config.account, m_config.accountRole);
+  return QStringLiteral("%1 — %2, OS user %3 on %4 (Turmell %5)")
+      .arg(context, account, user, QSysInfo::machineHostName(), QLatin1String(kVersion));
 }
 
 bool Database::begin(bool audited, QString* error) {

@@ -32,6 +32,20 @@ QString vectorColumns(const QString& prefix, const QString& suffix) {
   return QStringLiteral("%1_x%2 {REAL}, %1_y%2 {REAL}, %1_z%2 {REAL}").arg(prefix, suffix);
 }
 
+// The clinical tables as schema 3 audited them. Frozen: migration 3 creates the triggers of
+// these (the tables added later get theirs in their own migration).
+QStringList clinicalTablesOfSchema3() {
+  return {QStringLiteral("patients"),
+          QStringLiteral("examiners"),
+          QStringLiteral("devices"),
+          QStringLiteral("calibrations"),
+          QStringLiteral("calibration_sensors"),
+          QStringLiteral("sessions"),
+          QStringLiteral("registrations"),
+          QStringLiteral("trials"),
+          QStringLiteral("results")};
+}
+
 // Version 1: patients, examiners, devices, calibrations, sessions, trials, raw samples, poses.
 QStringList version1() {
   QString samples = QStringLiteral(
@@ -266,7 +280,7 @@ QStringList sqliteAuditTriggers(QSqlDatabase& db) {
   auto trigger = [&](const QString& table, const QString& op, const std::vector<Column>& cols) {
     s << sqliteAuditTrigger(table, op, cols);
   };
-  for (const QString& t : clinicalTables()) {
+  for (const QString& t : clinicalTablesOfSchema3()) {
     const auto cols = columnsOf(db, t);
     for (const char* op : {"INSERT", "UPDATE", "DELETE"}) trigger(t, QLatin1String(op), cols);
     // What was there before the log existed.
@@ -304,7 +318,7 @@ QStringList postgresAuditTriggers() {
       "RETURN NEW; "
       "END IF; "
       "END $$")};
-  for (const QString& t : clinicalTables()) {
+  for (const QString& t : clinicalTablesOfSchema3()) {
     s << QStringLiteral(
              "CREATE TRIGGER audit_%1 AFTER INSERT OR UPDATE OR DELETE ON %1 FOR EACH ROW "
              "EXECUTE FUNCTION turmell_audit()")
@@ -620,7 +634,7 @@ QStringList version9(QSqlDatabase& db, Backend backend) {
       s << sqliteAuditTrigger(QStringLiteral("trials"), QLatin1String(op), cols);
     }
   }
-  for (const QString& t : contentTables()) {
+  for (const QString& t : contentTables(9)) {
     QString json;
     if (backend == Backend::Sqlite) {
       std::vector<Column> cols = columnsOf(db, t);
@@ -638,6 +652,43 @@ QStringList version9(QSqlDatabase& db, Backend backend) {
   return s;
 }
 
+// Version 10: the accounts of the people who use Turmell (issue 18, storage/Accounts.h). A
+// clinical table: every change is audited and content-checked, so that a password hash or a role
+// swapped behind the application's back shows in `db check`. password_hash is libsodium's
+// Argon2id string (crypto_pwhash_str), which carries its own salt and cost settings.
+// single_user marks the one account of a simulated demo database (`turmell-cli demo`), which
+// commands use without a login while it is the only account.
+QStringList version10(Backend backend) {
+  const NewTable t{
+      QStringLiteral("accounts"),
+      QStringLiteral(
+          "CREATE TABLE accounts (id {PK}, name TEXT NOT NULL UNIQUE, full_name TEXT NOT NULL "
+          "DEFAULT '', role TEXT NOT NULL CHECK (role IN ('clinician', 'administrator', "
+          "'researcher')), password_hash TEXT NOT NULL, disabled INTEGER NOT NULL DEFAULT 0 "
+          "CHECK (disabled IN (0, 1)), single_user INTEGER NOT NULL DEFAULT 0 CHECK (single_user "
+          "IN (0, 1)), created_at TEXT NOT NULL, password_changed_at TEXT NOT NULL)"),
+      {"id", "name", "full_name", "role", "password_hash", "disabled", "single_user", "created_at",
+       "password_changed_at"}};
+  QStringList s{t.create};
+  if (backend == Backend::Sqlite) {
+    std::vector<Column> cols;
+    for (const QString& c : t.columns) cols.push_back({c, false});
+    for (const char* op : {"INSERT", "UPDATE", "DELETE"})
+      s << sqliteAuditTrigger(t.name, QLatin1String(op), cols);
+  } else {
+    s << QStringLiteral(
+             "CREATE TRIGGER audit_%1 AFTER INSERT OR UPDATE OR DELETE ON %1 FOR EACH ROW "
+             "EXECUTE FUNCTION turmell_audit()")
+             .arg(t.name);
+  }
+  for (const char* column : {"created_at", "password_changed_at"})
+    s << QStringLiteral(
+             "INSERT INTO units (table_name, column_name, unit) VALUES ('accounts', '%1', "
+             "'ISO 8601 UTC')")
+             .arg(QLatin1String(column));
+  return s;
+}
+
 bool setVersion(QSqlDatabase& db, Backend backend, int version, QString* error) {
   if (backend == Backend::Sqlite)
     return sql::exec(db, QStringLiteral("PRAGMA user_version = %1").arg(version), error);
@@ -648,21 +699,19 @@ bool setVersion(QSqlDatabase& db, Backend backend, int version, QString* error) 
 }  // namespace
 
 const QStringList& clinicalTables() {
-  static const QStringList t{QStringLiteral("patients"),
-                             QStringLiteral("examiners"),
-                             QStringLiteral("devices"),
-                             QStringLiteral("calibrations"),
-                             QStringLiteral("calibration_sensors"),
-                             QStringLiteral("sessions"),
-                             QStringLiteral("registrations"),
-                             QStringLiteral("trials"),
-                             QStringLiteral("results")};
+  static const QStringList t = clinicalTablesOfSchema3() + QStringList{QStringLiteral("accounts")};
+  return t;
+}
+
+QStringList contentTables(int version) {
+  QStringList t = clinicalTablesOfSchema3();
+  if (version >= 4) t << QStringLiteral("calibration_points") << QStringLiteral("calibration_imus");
+  if (version >= 10) t << QStringLiteral("accounts");
   return t;
 }
 
 const QStringList& contentTables() {
-  static const QStringList t = clinicalTables() + QStringList{QStringLiteral("calibration_points"),
-                                                              QStringLiteral("calibration_imus")};
+  static const QStringList t = contentTables(kSchemaVersion);
   return t;
 }
 
@@ -689,6 +738,7 @@ QStringList requiredTables(int version) {
     t << "calibration_points"
       << "calibration_imus";
   if (version >= 8) t << "secrets";
+  if (version >= 10) t << "accounts";
   return t;
 }
 
@@ -766,6 +816,8 @@ bool migrate(QSqlDatabase& db, Backend backend, int from, int to, QString* error
       statements = version8(backend);
     } else if (target == 9) {
       statements = version9(db, backend);
+    } else if (target == 10) {
+      statements = version10(backend);
     }
     bool ok = true;
     for (const QString& s : statements) {

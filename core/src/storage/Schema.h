@@ -14,6 +14,8 @@ const QStringList& clinicalTables();
 // Every table whose rows the audit log records in full (clinical tables and the calibrations'
 // points and IMU checks): the rows `db check` compares with their latest audit entry.
 const QStringList& contentTables();
+// The content tables a database at schema `version` has (`db check` of an older file).
+QStringList contentTables(int version);
 // The SQL expression, over a SELECT ... FROM `table`, that gives a row's JSON exactly as the
 // table's audit trigger writes it into audit_log.new_values.
 QString rowJsonSql(QSqlDatabase& db, Backend backend, const QString& table);

@@ -49,6 +49,18 @@ struct AuditEvent {
 // into the hash chain. False, and *error (if given) with the database's message, on failure.
 bool appendAuditEvent(QSqlDatabase& connection, const AuditEvent& event, QString* error = nullptr);
 
+// The parts of an audit entry's `who` written by Database::actor. A `who` in another form
+// ("direct SQL", "schema migration", entries before schema 10) gives `context` alone.
+struct ActorParts {
+  QString context;  // "turmell-cli capture", the examiner's name
+  QString account;  // empty: no account signed in
+  QString role;
+  QString osUser;
+  QString host;
+  QString version;  // Turmell's
+};
+ActorParts parseActor(const QString& who);
+
 // The SHA-256 (hex) sealing `e` after `prevHash`.
 QString chainHash(const AuditEntry& e, const QString& prevHash);
 

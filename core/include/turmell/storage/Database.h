@@ -14,7 +14,7 @@ namespace turmell::storage {
 
 // The schema this build writes. Older databases are migrated forward on open; newer ones are
 // refused.
-inline constexpr int kSchemaVersion = 9;
+inline constexpr int kSchemaVersion = 10;
 
 // SQLite `PRAGMA application_id` of a Turmell database ("TRML").
 inline constexpr int kApplicationId = 0x54524D4C;
@@ -86,8 +86,15 @@ class Database {
   bool commit(QString* error);
   void rollback();
 
-  // The actor recorded in the audit log for writes through this connection.
+  // The actor recorded in the audit log for writes through this connection:
+  // "<actor> — account <name> (<role>), OS user <user> on <host> (Turmell <version>)", or
+  // "… — no account, OS user …" before a sign-in (AuditLog.h, parseActor).
   QString actor() const;
+  // The account that writes from now on (storage::actAs).
+  void setAccount(const QString& name, const QString& role) {
+    m_config.account = name;
+    m_config.accountRole = role;
+  }
 
   // Marks trials still "recording" whose writer is gone (dead process on this host, or no
   // heartbeat for `staleMs`) as interrupted, keeping their samples. Returns their ids.

@@ -26,8 +26,12 @@ struct DatabaseConfig {
   QString pgSchema;
 
   // Who is writing, for the audit log ("examiner name", "turmell-cli capture"). Empty: the
-  // operating-system user name.
+  // operating-system user name. The audit log adds the signed-in account (below), the
+  // operating-system user and the host to it (Database::actor).
   QString actor;
+  // The signed-in account and its role (storage/Accounts.h, actAs); empty: none.
+  QString account;
+  QString accountRole;
 
   // A human-readable description for messages (never contains the password).
   QString describe() const;

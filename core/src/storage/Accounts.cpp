@@ -1,0 +1,338 @@
+#include "turmell/storage/Accounts.h"
+
+#include <sodium.h>
+
+#include <QDateTime>
+#include <QRegularExpression>
+#include <QSqlQuery>
+
+#include "SqlUtil.h"
+
+namespace turmell::storage {
+namespace {
+
+// libsodium's "interactive" cost, pinned here rather than taken from whatever the library
+// version calls interactive: ~0.1 s and 64 MiB per hash on a laptop. The hash string records
+// its own settings, so a later change of these verifies old hashes as before.
+constexpr unsigned long long kOpsLimit = 2;
+constexpr std::size_t kMemLimit = 64u * 1024u * 1024u;
+
+bool sodiumReady() {
+  static const bool ready = sodium_init() >= 0;
+  return ready;
+}
+
+QString nowUtc() {
+  return QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss.zzzZ"));
+}
+
+const char* kColumns =
+    "id, name, full_name, role, disabled, single_user, created_at, password_changed_at";
+
+Account accountFrom(const QSqlQuery& q) {
+  Account a;
+  a.id = q.value(0).toLongLong();
+  a.name = q.value(1).toString();
+  a.fullName = q.value(2).toString();
+  a.role = roleFromString(q.value(3).toString()).value_or(Role::Researcher);
+  a.disabled = q.value(4).toInt() != 0;
+  a.singleUser = q.value(5).toInt() != 0;
+  a.createdAt = q.value(6).toString();
+  a.passwordChangedAt = q.value(7).toString();
+  return a;
+}
+
+bool hasAccountsTable(Database& db) { return db.schemaVersion() >= 10; }
+
+// The stored hash of `name`, or empty.
+QString storedHash(Database& db, const QString& name) {
+  QSqlQuery q(db.connection());
+  q.prepare(QStringLiteral("SELECT password_hash FROM accounts WHERE name = ?"));
+  q.addBindValue(name);
+  if (!q.exec() || !q.next()) return {};
+  return q.value(0).toString();
+}
+
+// A hash to verify unknown names against, so that they take as long as known ones.
+const QString& dummyHash() {
+  static const QString h = hashPassword(QByteArrayLiteral("not an account of this database"));
+  return h;
+}
+
+}  // namespace
+
+QString toString(Role role) {
+  switch (role) {
+    case Role::Clinician:
+      return QStringLiteral("clinician");
+    case Role::Administrator:
+      return QStringLiteral("administrator");
+    case Role::Researcher:
+      return QStringLiteral("researcher");
+  }
+  return {};
+}
+
+std::optional<Role> roleFromString(const QString& text) {
+  for (Role r : {Role::Clinician, Role::Administrator, Role::Researcher})
+    if (text == toString(r)) return r;
+  return std::nullopt;
+}
+
+bool allows(Role role, Permission permission) {
+  switch (role) {
+    case Role::Administrator:
+      return true;
+    case Role::Clinician:
+      return permission != Permission::Administer;
+    case Role::Researcher:
+      return permission == Permission::ExportPseudonymised || permission == Permission::OwnPassword;
+  }
+  return false;
+}
+
+QString refusal(Role role, Permission permission) {
+  if (allows(role, permission)) return {};
+  if (role == Role::Researcher)
+    return permission == Permission::ReadIdentifiable
+               ? QStringLiteral(
+                     "a researcher account may read pseudonymised data only "
+                     "(turmell-cli export --pseudonymise)")
+               : QStringLiteral(
+                     "a researcher account may not change the records (it reads pseudonymised "
+                     "data only)");
+  return QStringLiteral("only an administrator account may do this");
+}
+
+QString checkAccountName(const QString& name) {
+  static const QRegularExpression valid(QStringLiteral("^[a-z][a-z0-9._-]{0,31}$"));
+  if (name.isEmpty()) return QStringLiteral("an account needs a name");
+  if (!valid.match(name).hasMatch())
+    return QStringLiteral(
+               "\"%1\" cannot name an account: use 1 to 32 lower-case letters, digits, '.', '_' "
+               "or '-', starting with a letter")
+        .arg(name);
+  return {};
+}
+
+QString checkPassword(const QByteArray& password) {
+  if (password.size() < 10)
+    return QStringLiteral("the password is too short: use at least 10 characters");
+  if (password.size() > 1024) return QStringLiteral("the password is longer than 1024 bytes");
+  if (password.count(password.front()) == password.size())
+    return QStringLiteral("the password repeats one character");
+  return {};
+}
+
+QString hashPassword(const QByteArray& password, QString* error) {
+  if (!sodiumReady()) {
+    if (error) *error = QStringLiteral("libsodium could not be initialised");
+    return {};
+  }
+  char out[crypto_pwhash_STRBYTES];
+  if (crypto_pwhash_str(out, password.constData(), static_cast<unsigned long long>(password.size()),
+                        kOpsLimit, kMemLimit) != 0) {
+    if (error) *error = QStringLiteral("not enough memory to hash the password (64 MiB)");
+    return {};
+  }
+  return QString::fromLatin1(out);
+}
+
+bool verifyPassword(const QString& hash, const QByteArray& password) {
+  if (!sodiumReady() || hash.isEmpty()) return false;
+  const QByteArray h = hash.toLatin1();
+  if (h.size() >= crypto_pwhash_STRBYTES) return false;
+  return crypto_pwhash_str_verify(h.constData(), password.constData(),
+                                  static_cast<unsigned long long>(password.size())) == 0;
+}
+
+QString toString(AccessMode mode) {
+  switch (mode) {
+    case AccessMode::Unprotected:
+      return QStringLiteral("unprotected");
+    case AccessMode::SingleUser:
+      return QStringLiteral("single-user");
+    case AccessMode::Accounts:
+      return QStringLiteral("accounts");
+  }
+  return {};
+}
+
+std::optional<AccessMode> accessMode(Database& db, QString* error) {
+  if (!hasAccountsTable(db)) return AccessMode::Unprotected;
+  QSqlQuery q(db.connection());
+  if (!q.exec(QStringLiteral("SELECT COUNT(*), SUM(CASE WHEN single_user = 1 AND disabled = 0 "
+                             "THEN 1 ELSE 0 END) FROM accounts"))) {
+    if (error) *error = QStringLiteral("cannot read the accounts: %1").arg(sql::errorText(q));
+    return std::nullopt;
+  }
+  q.next();
+  const qint64 all = q.value(0).toLongLong();
+  const qint64 single = q.value(1).toLongLong();
+  if (all == 0) return AccessMode::Unprotected;
+  if (all == 1 && single == 1) return AccessMode::SingleUser;
+  return AccessMode::Accounts;
+}
+
+std::optional<std::vector<Account>> listAccounts(Database& db, QString* error) {
+  std::vector<Account> out;
+  if (!hasAccountsTable(db)) return out;
+  QSqlQuery q(db.connection());
+  if (!q.exec(
+          QStringLiteral("SELECT %1 FROM accounts ORDER BY name").arg(QLatin1String(kColumns)))) {
+    if (error) *error = QStringLiteral("cannot read the accounts: %1").arg(sql::errorText(q));
+    return std::nullopt;
+  }
+  while (q.next()) out.push_back(accountFrom(q));
+  return out;
+}
+
+std::optional<Account> findAccount(Database& db, const QString& name, QString* error) {
+  if (!hasAccountsTable(db)) return std::nullopt;
+  QSqlQuery q(db.connection());
+  q.prepare(QStringLiteral("SELECT %1 FROM accounts WHERE name = ?").arg(QLatin1String(kColumns)));
+  q.addBindValue(name);
+  if (!sql::execPrepared(q, error)) return std::nullopt;
+  if (!q.next()) return std::nullopt;
+  return accountFrom(q);
+}
+
+std::optional<Account> addAccount(Database& db, const NewAccount& account, QString* error) {
+  if (QString why = checkAccountName(account.name); !why.isEmpty()) {
+    if (error) *error = why;
+    return std::nullopt;
+  }
+  if (QString why = checkPassword(account.password); !why.isEmpty()) {
+    if (error) *error = why;
+    return std::nullopt;
+  }
+  if (!hasAccountsTable(db)) {
+    if (error)
+      *error = QStringLiteral("this database is too old for accounts (schema %1)")
+                   .arg(db.schemaVersion());
+    return std::nullopt;
+  }
+  const QString hash = hashPassword(account.password, error);
+  if (hash.isEmpty()) return std::nullopt;
+  const bool ok = db.write(
+      [&](QSqlDatabase& c, QString* e) {
+        QSqlQuery taken(c);
+        taken.prepare(QStringLiteral("SELECT 1 FROM accounts WHERE name = ?"));
+        taken.addBindValue(account.name);
+        if (!sql::execPrepared(taken, e)) return false;
+        if (taken.next()) {
+          if (e) *e = QStringLiteral("there is already an account called %1").arg(account.name);
+          return false;
+        }
+        const QString now = nowUtc();
+        QSqlQuery q(c);
+        q.prepare(QStringLiteral(
+            "INSERT INTO accounts (name, full_name, role, password_hash, disabled, single_user, "
+            "created_at, password_changed_at) VALUES (?, ?, ?, ?, 0, ?, ?, ?)"));
+        q.addBindValue(account.name);
+        // A null QString binds as NULL; the column holds '' for no name.
+        q.addBindValue(account.fullName.isNull() ? QStringLiteral("") : account.fullName);
+        q.addBindValue(toString(account.role));
+        q.addBindValue(hash);
+        q.addBindValue(account.singleUser ? 1 : 0);
+        q.addBindValue(now);
+        q.addBindValue(now);
+        return sql::execPrepared(q, e);
+      },
+      error);
+  if (!ok) return std::nullopt;
+  return findAccount(db, account.name, error);
+}
+
+bool setAccountDisabled(Database& db, const QString& name, bool disabled, QString* error) {
+  return db.write(
+      [&](QSqlDatabase& c, QString* e) {
+        QSqlQuery q(c);
+        q.prepare(QStringLiteral("SELECT role, disabled FROM accounts WHERE name = ?"));
+        q.addBindValue(name);
+        if (!sql::execPrepared(q, e)) return false;
+        if (!q.next()) {
+          if (e) *e = QStringLiteral("there is no account called %1").arg(name);
+          return false;
+        }
+        const bool admin = q.value(0).toString() == toString(Role::Administrator);
+        if ((q.value(1).toInt() != 0) == disabled) return true;  // already so: nothing to write
+        if (disabled && admin) {
+          const auto others = sql::scalar(
+              c,
+              QStringLiteral("SELECT COUNT(*) FROM accounts WHERE role = 'administrator' AND "
+                             "disabled = 0"),
+              e);
+          if (!others) return false;
+          if (others->toLongLong() <= 1) {
+            if (e)
+              *e = QStringLiteral(
+                       "%1 is the last administrator: add another administrator before "
+                       "disabling it")
+                       .arg(name);
+            return false;
+          }
+        }
+        QSqlQuery u(c);
+        u.prepare(QStringLiteral("UPDATE accounts SET disabled = ? WHERE name = ?"));
+        u.addBindValue(disabled ? 1 : 0);
+        u.addBindValue(name);
+        return sql::execPrepared(u, e);
+      },
+      error);
+}
+
+bool setAccountPassword(Database& db, const QString& name, const QByteArray& password,
+                        QString* error) {
+  if (QString why = checkPassword(password); !why.isEmpty()) {
+    if (error) *error = why;
+    return false;
+  }
+  const QString hash = hashPassword(password, error);
+  if (hash.isEmpty()) return false;
+  return db.write(
+      [&](QSqlDatabase& c, QString* e) {
+        QSqlQuery u(c);
+        u.prepare(QStringLiteral(
+            "UPDATE accounts SET password_hash = ?, password_changed_at = ? WHERE name = ?"));
+        u.addBindValue(hash);
+        u.addBindValue(nowUtc());
+        u.addBindValue(name);
+        if (!sql::execPrepared(u, e)) return false;
+        if (u.numRowsAffected() != 1) {
+          if (e) *e = QStringLiteral("there is no account called %1").arg(name);
+          return false;
+        }
+        return true;
+      },
+      error);
+}
+
+SignIn authenticate(Database& db, const QString& name, const QByteArray& password) {
+  SignIn out;
+  QString error;
+  const std::optional<Account> account = findAccount(db, name, &error);
+  if (!error.isEmpty()) {
+    out.message = QStringLiteral("cannot read the accounts: %1").arg(error);
+    return out;
+  }
+  const QString hash = account ? storedHash(db, name) : QString();
+  const bool right = verifyPassword(account ? hash : dummyHash(), password);
+  if (!account || !right) {
+    out.message = QStringLiteral("the account name or the password is wrong");
+    return out;
+  }
+  if (account->disabled) {
+    out.message =
+        QStringLiteral("the account %1 is disabled: ask an administrator").arg(account->name);
+    return out;
+  }
+  out.account = account;
+  return out;
+}
+
+void actAs(Database& db, const Account& account) {
+  db.setAccount(account.name, toString(account.role));
+}
+
+}  // namespace turmell::storage
