@@ -1222,6 +1222,78 @@
             <numerusform>Exportados %n fotogramas de los ensayos aceptados, seudonimizados, a %1.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>administrator</source>
+        <translation>administrador</translation>
+    </message>
+    <message>
+        <source>clinician</source>
+        <translation>clínico</translation>
+    </message>
+    <message>
+        <source>researcher</source>
+        <translation>investigador</translation>
+    </message>
+    <message>
+        <source>Demo database (account %1)</source>
+        <translation>Base de datos de demostración (cuenta %1)</translation>
+    </message>
+    <message>
+        <source>Signed in: %1 (%2)</source>
+        <translation>Sesión iniciada: %1 (%2)</translation>
+    </message>
+    <message>
+        <source>The account %1 is disabled: ask an administrator.</source>
+        <translation>La cuenta %1 está desactivada: consulte a un administrador.</translation>
+    </message>
+    <message>
+        <source>The accounts cannot be read: %1</source>
+        <translation>No se pueden leer las cuentas: %1</translation>
+    </message>
+    <message>
+        <source>The account name or the password is wrong.</source>
+        <translation>El nombre de la cuenta o la contraseña no son correctos.</translation>
+    </message>
+    <message>
+        <source>A researcher account reads pseudonymised data only, with turmell-cli export --pseudonymise; the application is for clinicians and administrators.</source>
+        <translation>Una cuenta de investigador solo lee datos seudonimizados, con turmell-cli export --pseudonymise; la aplicación es para clínicos y administradores.</translation>
+    </message>
+    <message>
+        <source>No accounts</source>
+        <translation>Sin cuentas</translation>
+    </message>
+    <message>
+        <source>These records have no accounts: anyone who can open them can read and change every patient.</source>
+        <translation>Estos registros no tienen cuentas: cualquiera que pueda abrirlos puede leer y cambiar todos los pacientes.</translation>
+    </message>
+    <message>
+        <source>Create the administrator…</source>
+        <translation>Crear el administrador…</translation>
+    </message>
+    <message>
+        <source>The account name may have 1 to 32 lower-case letters, digits, &apos;.&apos;, &apos;_&apos; or &apos;-&apos;, starting with a letter.</source>
+        <translation>El nombre de la cuenta puede tener de 1 a 32 letras minúsculas, dígitos, &apos;.&apos;, &apos;_&apos; o &apos;-&apos;, y empieza por una letra.</translation>
+    </message>
+    <message>
+        <source>The password needs at least 10 characters, not all the same.</source>
+        <translation>La contraseña necesita al menos 10 caracteres, no todos iguales.</translation>
+    </message>
+    <message>
+        <source>The account could not be created: %1</source>
+        <translation>No se pudo crear la cuenta: %1</translation>
+    </message>
+    <message>
+        <source>The administrator %1 was created and is signed in. From now on Turmell asks for an account at start; add the others with turmell-cli account add.</source>
+        <translation>Se creó el administrador %1 y tiene la sesión iniciada. A partir de ahora Turmell pide una cuenta al arrancar; añada las demás con turmell-cli account add.</translation>
+    </message>
+    <message>
+        <source>Only an administrator may back up or restore the records; %1 is a clinician&apos;s account.</source>
+        <translation>Solo un administrador puede hacer copias de seguridad o restaurar los registros; %1 es una cuenta de clínico.</translation>
+    </message>
+    <message>
+        <source>The audit log could not record who opened this patient: %1</source>
+        <translation>El registro de auditoría no pudo anotar quién abrió este paciente: %1</translation>
+    </message>
 </context>
 <context>
     <name>turmell::model::PatientListModel</name>
@@ -2374,6 +2446,22 @@
         <source>The same file with a stable pseudonym as the subject instead of the patient&apos;s record number, for research</source>
         <translation>El mismo archivo con un seudónimo estable como sujeto en lugar del número de historia del paciente, para investigación</translation>
     </message>
+    <message>
+        <source>Turmell is locked. Sign in again to see the records.</source>
+        <translation>Turmell está bloqueado. Inicie sesión de nuevo para ver los registros.</translation>
+    </message>
+    <message>
+        <source>&amp;Lock</source>
+        <translation>&amp;Bloquear</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+L</source>
+        <translation>Ctrl+Shift+L</translation>
+    </message>
+    <message>
+        <source>Hide the records until the password is typed again</source>
+        <translation>Ocultar los registros hasta que se vuelva a escribir la contraseña</translation>
+    </message>
 </context>
 <context>
     <name>turmell::ui::ManifoldChart</name>
@@ -3456,6 +3544,109 @@
     <message>
         <source>Between-visit &amp;repeatability of ROM:</source>
         <translation>&amp;Repetibilidad entre visitas del rango articular:</translation>
+    </message>
+    <message>
+        <source> min</source>
+        <translation> min</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>nunca</translation>
+    </message>
+    <message>
+        <source>On records with accounts, Turmell hides them after this long without use until the password is typed again.</source>
+        <translation>En registros con cuentas, Turmell los oculta tras este tiempo sin uso hasta que se vuelva a escribir la contraseña.</translation>
+    </message>
+    <message>
+        <source>&amp;Lock when unused for:</source>
+        <translation>&amp;Bloquear tras un tiempo sin uso de:</translation>
+    </message>
+</context>
+<context>
+    <name>turmell::ui::SignInDialog</name>
+    <message>
+        <source>Turmell is locked</source>
+        <translation>Turmell está bloqueado</translation>
+    </message>
+    <message>
+        <source>Create the administrator</source>
+        <translation>Crear el administrador</translation>
+    </message>
+    <message>
+        <source>Sign in to Turmell</source>
+        <translation>Iniciar sesión en Turmell</translation>
+    </message>
+    <message>
+        <source>These records are protected: sign in with your account.</source>
+        <translation>Estos registros están protegidos: inicie sesión con su cuenta.</translation>
+    </message>
+    <message>
+        <source>Turmell was locked because nobody used it for a while. The work goes on behind the lock (a capture keeps recording); enter your password to see it again.</source>
+        <translation>Turmell se bloqueó porque nadie lo usó durante un rato. El trabajo sigue tras el bloqueo (una captura sigue grabando); escriba su contraseña para verlo de nuevo.</translation>
+    </message>
+    <message>
+        <source>These records have no accounts yet: anyone who can open them can read and change every patient. Create the administrator, who then adds an account for each clinician and researcher (turmell-cli account add).</source>
+        <translation>Estos registros aún no tienen cuentas: cualquiera que pueda abrirlos puede leer y cambiar todos los pacientes. Cree el administrador, que después añade una cuenta para cada clínico e investigador (turmell-cli account add).</translation>
+    </message>
+    <message>
+        <source>Records: %1</source>
+        <translation>Registros: %1</translation>
+    </message>
+    <message>
+        <source>e.g. m.garcia</source>
+        <translation>p. ej. m.garcia</translation>
+    </message>
+    <message>
+        <source>&amp;Account:</source>
+        <translation>&amp;Cuenta:</translation>
+    </message>
+    <message>
+        <source>&amp;Full name:</source>
+        <translation>&amp;Nombre completo:</translation>
+    </message>
+    <message>
+        <source>&amp;Password:</source>
+        <translation>Con&amp;traseña:</translation>
+    </message>
+    <message>
+        <source>&amp;Repeat it:</source>
+        <translation>&amp;Repítala:</translation>
+    </message>
+    <message>
+        <source>at least 10 characters</source>
+        <translation>al menos 10 caracteres</translation>
+    </message>
+    <message>
+        <source>&amp;Unlock</source>
+        <translation>&amp;Desbloquear</translation>
+    </message>
+    <message>
+        <source>&amp;Create</source>
+        <translation>C&amp;rear</translation>
+    </message>
+    <message>
+        <source>&amp;Sign in</source>
+        <translation>&amp;Iniciar sesión</translation>
+    </message>
+    <message>
+        <source>&amp;Quit Turmell</source>
+        <translation>&amp;Salir de Turmell</translation>
+    </message>
+    <message>
+        <source>&amp;Not now</source>
+        <translation>A&amp;hora no</translation>
+    </message>
+    <message>
+        <source>Enter the account&apos;s name.</source>
+        <translation>Escriba el nombre de la cuenta.</translation>
+    </message>
+    <message>
+        <source>Enter the password.</source>
+        <translation>Escriba la contraseña.</translation>
+    </message>
+    <message>
+        <source>The two passwords differ.</source>
+        <translation>Las dos contraseñas no coinciden.</translation>
     </message>
 </context>
 <context>

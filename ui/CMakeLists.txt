@@ -36,6 +36,7 @@ target_sources(turmell_ui PRIVATE
   include/turmell/ui/ResultsView.h
   include/turmell/ui/Scene3DWidget.h
   include/turmell/ui/SettingsDialog.h
+  include/turmell/ui/SignInDialog.h
   include/turmell/ui/StatusBanner.h
   include/turmell/ui/TrialReviewDialog.h
   include/turmell/ui/ViewState.h
@@ -65,6 +66,7 @@ target_sources(turmell_ui PRIVATE
   src/Scene3D.h
   src/Scene3DWidget.cpp
   src/SettingsDialog.cpp
+  src/SignInDialog.cpp
   src/StatusBanner.cpp
   src/SteadyReadingPage.cpp
   src/TrialReviewDialog.cpp

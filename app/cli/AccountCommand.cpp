@@ -10,6 +10,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLoggingCategory>
 
 #include "CliCommon.h"
 #include "Commands.h"
@@ -49,6 +50,8 @@ QString listText(const std::vector<storage::Account>& accounts) {
 }  // namespace
 
 int runAccount(const QStringList& arguments) {
+  // One line on stderr for a problem; the storage log's migrations of a new file are not news.
+  QLoggingCategory::setFilterRules(QStringLiteral("turmell.storage.info=false"));
   const QString sub = arguments.value(1);
   const QString command = QStringLiteral("account %1").arg(sub).trimmed();
   if (sub.isEmpty() || sub.startsWith(QLatin1Char('-'))) {

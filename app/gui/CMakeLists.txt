@@ -12,6 +12,8 @@ add_library(turmell_gui_app STATIC
   EnumMapping.h
   SessionController.cpp
   SessionDemo.cpp
+  SessionAccounts.cpp
+  IdleWatcher.h
   SessionExports.cpp
   SessionReports.cpp
   WorkerPriority.h

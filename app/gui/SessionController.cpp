@@ -403,6 +403,7 @@ QVariant SessionController::SessionLabels::data(const QModelIndex& index, int ro
 void SessionController::selectPatient(qint64 id) {
   if (!m_records) return;
   m_patient = m_records->patient(id);
+  if (m_patient) auditRead(m_patient->id, QStringLiteral("opened in the application"));
   reloadSessions();
   setWorkspace(nullptr);  // no session of this patient is chosen yet
 }
@@ -419,6 +420,7 @@ void SessionController::selectSession(qint64 id) {
   }
   if (!m_patient || m_patient->id != w->patient.id) {
     m_patient = w->patient;
+    auditRead(m_patient->id, QStringLiteral("opened in the application"));
     reloadSessions();
   }
   setWorkspace(std::move(w));
@@ -1112,7 +1114,7 @@ void SessionController::updateLiveAngles(const ui::PlatformViewState& view) {
 }
 
 void SessionController::backupDatabase() {
-  if (!m_database) return;
+  if (!m_database || !administering()) return;
   QFileDialog dialog(&m_window, tr("Back up the records database"));
   dialog.setObjectName(QStringLiteral("backupDialog"));
   dialog.setOption(QFileDialog::DontUseNativeDialog);
@@ -1134,7 +1136,7 @@ void SessionController::backupDatabase() {
 }
 
 void SessionController::restoreDatabase() {
-  if (!m_database) return;
+  if (!m_database || !administering()) return;
   if (m_databaseConfig.backend != storage::Backend::Sqlite) {
     m_window.notice()->showNotice(
         tr("A clinic server database is backed up and restored on the server (pg_dump)."),
@@ -1186,6 +1188,7 @@ void SessionController::restoreDatabase() {
         tr("Restored from %1; the replaced file is kept as .before-restore.")
             .arg(QDir::toNativeSeparators(backup)),
         ui::NoticeBar::Level::Info);
+  if (reopened) accountsChanged();
 }
 
 void SessionController::newSession() {
@@ -1237,6 +1240,7 @@ void SessionController::editSettings() {
   m_window.liveView()->plots()->setWindow(m_settings.plotWindow_s);
   m_window.liveView()->plots()->setJerkThreshold(m_settings.jerkThreshold);
   refreshProgress();  // the repeatability may have changed
+  updateIdleLock();
   if (m_settings.language != oldLanguage) {
     m_window.notice()->showNotice(tr("The new language is used from the next start."),
                                   ui::NoticeBar::Level::Info);

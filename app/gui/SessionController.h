@@ -24,6 +24,7 @@
 #include "turmell/session/DeviceCalibration.h"
 #include "turmell/session/SessionAnalysis.h"
 #include "turmell/session/SessionWorkspace.h"
+#include "turmell/storage/Accounts.h"
 #include "turmell/storage/CaptureWriter.h"
 #include "turmell/storage/ClinicalRecords.h"
 #include "turmell/storage/ContentCheck.h"
@@ -55,6 +56,23 @@ class SessionController : public QObject {
 
   // False (with a message for the user) when the database could not be opened.
   bool openRecords(QString* message);
+
+  // Who uses the records (issue 18, SessionAccounts.cpp), after openRecords. On a database with
+  // accounts: the sign-in dialog until an account of a clinician or an administrator signs in
+  // (false: the user chose to quit). A demo database: its own account. A database without
+  // accounts: a notice that offers to create its administrator (`offerAdministrator`; not for
+  // the temporary demo database).
+  bool signInAtStart(bool offerAdministrator = true);
+  // The idle lock (the Lock action, or no input for the settings' minutes) on a database with
+  // accounts: the records leave the screen until a password is typed; returns when unlocked.
+  // Another account may sign in at the lock, and then works on.
+  void lock();
+  // The signed-in account; none on a database without accounts.
+  const std::optional<storage::Account>& account() const { return m_account; }
+  // The idle lock's interval now, in ms (0: off); set from the settings' minutes, and in ms by
+  // the tests.
+  int idleLockInterval() const;
+  void setIdleLockInterval(int ms);
 
   // The scripted demo session: demo patient, right ankle, simulated device, neutral, flexion and
   // inversion trials, analysis; ends on the Results view and emits demoFinished().
@@ -88,6 +106,19 @@ class SessionController : public QObject {
   void resultShown(qint64 resultId);
 
  private:
+  void signInAs(const storage::Account& account);
+  // The sign-in dialog's check: the refusal, translated, or empty when `name` signed in.
+  QString checkSignIn(const QString& name, const QByteArray& password);
+  void offerAdministrator();
+  void updateIdleLock();
+  // True when the signed-in account may administer (or the records have no accounts); else says
+  // so in the notice bar.
+  bool administering();
+  // After the records were replaced (restore): their accounts decide again who is signed in.
+  void accountsChanged();
+  // An audit entry for a read of patient data (opening a patient) on a database with accounts.
+  void auditRead(qint64 patientId, const QString& what);
+
   // The session's accepted poses, read on a worker's own read-only connection (see the .cpp).
   static session::SessionInput readInputOffGuiThread(const storage::DatabaseConfig& config,
                                                      qint64 sessionId);
@@ -180,6 +211,9 @@ class SessionController : public QObject {
 
   ui::MainWindow& m_window;
   ui::AppSettings m_settings;
+  std::optional<storage::Account> m_account;
+  storage::AccessMode m_access = storage::AccessMode::Unprotected;
+  class IdleWatcher* m_idle = nullptr;
   storage::DatabaseConfig m_databaseConfig;
   device::DeviceProfile m_profile;
   std::unique_ptr<storage::Database> m_database;

@@ -327,6 +327,10 @@ int main(int argc, char* argv[]) {
   const bool recordsOk = controller.openRecords(&dbMessage);
   // Before the notices below: connecting clears the notice bar.
   if (startConnection) controller.connectTo(*startConnection);
+  // Before the window shows a patient: on records with accounts, who is working (issue 18).
+  // The simulated demo is single-user and offers no administrator.
+  if (recordsOk && !controller.signInAtStart(!parser.isSet(demo) && !parser.isSet(simulate)))
+    return 0;
   window.show();
   if (!recordsOk) {
     window.notice()->showNotice(QCoreApplication::translate("main",

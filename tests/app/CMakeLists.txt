@@ -33,6 +33,11 @@ if(TARGET turmell_gui_app)
     SOURCES ReportExportTest.cpp
     LIBS Turmell::gui_app Qt6::Test)
 
+  # The sign-in, the idle lock and the first administrator (issue 18).
+  turmell_add_test(app_sign_in_tests XVFB TIMEOUT 300
+    SOURCES SignInTest.cpp
+    LIBS Turmell::gui_app Qt6::Test)
+
   # The records checked against their audit log when the window opens them.
   turmell_add_test(app_records_check_tests XVFB TIMEOUT 300
     SOURCES RecordsCheckTest.cpp

@@ -26,6 +26,8 @@ AppSettings AppSettings::load(QSettings& s) {
   a.romRepeatability_deg = std::clamp(
       s.value(QStringLiteral("clinical/romRepeatabilityDeg"), a.romRepeatability_deg).toDouble(),
       0.0, 20.0);
+  a.idleLockMinutes = std::clamp(
+      s.value(QStringLiteral("security/idleLockMinutes"), a.idleLockMinutes).toInt(), 0, 240);
   return a;
 }
 
@@ -43,6 +45,7 @@ void AppSettings::save(QSettings& s) const {
   s.setValue(QStringLiteral("ui/plotWindowS"), plotWindow_s);
   s.setValue(QStringLiteral("clinical/romRepeatabilityDeg"), romRepeatability_deg);
   s.sync();
+  s.setValue(QStringLiteral("security/idleLockMinutes"), idleLockMinutes);
 }
 
 }  // namespace turmell::ui

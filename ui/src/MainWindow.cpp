@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDockWidget>
+#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QStatusBar>
@@ -53,6 +54,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   layout->addWidget(m_banner);
   layout->addWidget(m_notice);
   layout->addWidget(m_workspace, 1);
+  m_lockedNote = new QLabel(tr("Turmell is locked. Sign in again to see the records."), central);
+  m_lockedNote->setObjectName(QStringLiteral("lockedNote"));
+  m_lockedNote->setAlignment(Qt::AlignCenter);
+  m_lockedNote->setVisible(false);
+  layout->addWidget(m_lockedNote, 1);
   setCentralWidget(central);
 
   m_patients = new PatientPanel(this);
@@ -78,6 +84,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(m_patients, &PatientPanel::newPatientRequested, this, &MainWindow::newPatientRequested);
   connect(m_patients, &PatientPanel::newSessionRequested, this, &MainWindow::newSessionRequested);
 
+  m_account = new QLabel(this);
+  m_account->setObjectName(QStringLiteral("account"));
+  statusBar()->addPermanentWidget(m_account);
   statusBar()->showMessage(tr("Ready"));
   resize(1280, 800);
   setContext({});
@@ -134,6 +143,8 @@ void MainWindow::createActions() {
                "stable pseudonym identifies the patient, for research"));
   addAction(Action::Settings, tr("&Settings…"), QKeySequence(tr("Ctrl+,")),
             tr("Language, thresholds, device profile, database"));
+  addAction(Action::Lock, tr("&Lock"), QKeySequence(tr("Ctrl+Shift+L")),
+            tr("Hide the records until the password is typed again"));
   addAction(Action::Quit, tr("&Quit"), QKeySequence::Quit);
   addAction(Action::Connect, tr("&Connect…"), QKeySequence(tr("Ctrl+K")),
             tr("Connect the device, the simulated device or a replay"))
@@ -190,6 +201,7 @@ void MainWindow::createActions() {
           [this] { emit exportFhirRequested(true); });
   connect(action(Action::Settings), &QAction::triggered, this, &MainWindow::settingsRequested);
   connect(action(Action::Quit), &QAction::triggered, this, &QWidget::close);
+  connect(action(Action::Lock), &QAction::triggered, this, &MainWindow::lockRequested);
   connect(action(Action::Connect), &QAction::triggered, this, &MainWindow::connectRequested);
   connect(action(Action::Disconnect), &QAction::triggered, this, &MainWindow::disconnectRequested);
   connect(action(Action::Calibrate), &QAction::triggered, this, &MainWindow::calibrateRequested);
@@ -230,6 +242,7 @@ void MainWindow::createMenus() {
   file->addSeparator();
   file->addAction(action(Action::Settings));
   file->addSeparator();
+  file->addAction(action(Action::Lock));
   file->addAction(action(Action::Quit));
 
   QMenu* device = menuBar()->addMenu(tr("&Device"));
@@ -323,7 +336,29 @@ void MainWindow::setAnalysed(bool analysed) {
       QStringLiteral("%1 (%2)").arg(tip, a->shortcut().toString(QKeySequence::NativeText)));
 }
 
+void MainWindow::setAccountText(const QString& text) { m_account->setText(text); }
+
+QString MainWindow::accountText() const { return m_account->text(); }
+
+void MainWindow::setLocked(bool locked) {
+  if (locked == m_locked) return;
+  m_locked = locked;
+  if (locked) m_noticeWasShown = m_notice->isVisible();
+  m_banner->setVisible(!locked);
+  m_notice->setVisible(!locked && m_noticeWasShown);
+  m_workspace->setVisible(!locked);
+  m_dock->setVisible(!locked);
+  m_lockedNote->setVisible(locked);
+  menuBar()->setEnabled(!locked);
+  updateActions();
+}
+
 void MainWindow::updateActions() {
+  if (m_locked) {
+    for (auto& [id, a] : m_actions) a->setEnabled(false);
+    return;
+  }
+  for (auto& [id, a] : m_actions) a->setEnabled(true);
   const bool linked = m_link.kind != LinkKind::Disconnected;
   const bool patient = !m_context.patientName.isEmpty();
   const bool sided = patient && m_context.side != Side::Unknown;

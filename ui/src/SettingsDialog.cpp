@@ -97,6 +97,17 @@ SettingsDialog::SettingsDialog(const AppSettings& s, QWidget* parent) : QDialog(
          "Turmell-Meter has a test-retest study of its own."));
   form->addRow(tr("Between-visit &repeatability of ROM:"), m_repeatability);
 
+  m_idleLock = new QSpinBox(this);
+  m_idleLock->setObjectName(QStringLiteral("idleLock"));
+  m_idleLock->setRange(0, 240);
+  m_idleLock->setSuffix(tr(" min"));
+  m_idleLock->setSpecialValueText(tr("never"));
+  m_idleLock->setValue(s.idleLockMinutes);
+  m_idleLock->setToolTip(
+      tr("On records with accounts, Turmell hides them after this long "
+         "without use until the password is typed again."));
+  form->addRow(tr("&Lock when unused for:"), m_idleLock);
+
   m_profile = new QLineEdit(s.deviceProfilePath, this);
   m_profile->setPlaceholderText(tr("built-in prototype"));
   form->addRow(tr("Device &profile:"), withBrowse(m_profile, this, tr("Device profile"), false));
@@ -123,6 +134,7 @@ AppSettings SettingsDialog::settings() const {
   s.calibrationMaxAgeDays = m_maxAge->value();
   s.plotWindow_s = m_window->value();
   s.romRepeatability_deg = m_repeatability->value();
+  s.idleLockMinutes = m_idleLock->value();
   s.deviceProfilePath = m_profile->text().trimmed();
   s.databasePath = m_database->text().trimmed();
   return s;

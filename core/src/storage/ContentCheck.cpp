@@ -139,7 +139,9 @@ ContentReport checkContent(Database& db) {
       if (who.startsWith(QLatin1String("direct SQL")))
         out.directSql.push_back(
             {q.value(0).toLongLong(), q.value(1).toString(), who, table, row, op});
-      if (op == QLatin1String("EXPORT") || !content.contains(table)) continue;
+      // Events that change no row: exports, printed reports, reads of patient data.
+      if (op == QLatin1String("EXPORT") || op == QLatin1String("READ") || !content.contains(table))
+        continue;
       latest[{table, row}] = Latest{op, q.value(6).toString()};
     }
   }

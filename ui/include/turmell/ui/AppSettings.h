@@ -25,6 +25,9 @@ struct AppSettings {
   // (analysis::kDefaultRomRepeatability_deg, docs/clinical.md) until the device has its own
   // test-retest study.
   double romRepeatability_deg = analysis::kDefaultRomRepeatability_deg;
+  // On a database with accounts, the window locks after this many minutes without a key press or
+  // a mouse movement (0: never; docs/security.md).
+  int idleLockMinutes = 10;
 
   static AppSettings load(QSettings& settings);
   void save(QSettings& settings) const;

@@ -6,6 +6,7 @@
 #include "turmell/ui/ViewState.h"
 
 QT_BEGIN_NAMESPACE
+class QLabel;
 class QAction;
 class QTabWidget;
 class QDockWidget;
@@ -59,6 +60,7 @@ class MainWindow : public QMainWindow {
     ShowResults,
     ShowReport,
     ShowProgress,
+    Lock,
     About
   };
 
@@ -76,6 +78,13 @@ class MainWindow : public QMainWindow {
   void setAnalysed(bool analysed);
   // Said in the window title after the version (e.g. the demo's temporary database).
   void setDatabaseNote(const QString& note);
+  // Who is signed in, shown at the right of the status bar ("alice (clinician)", "no accounts").
+  void setAccountText(const QString& text);
+  QString accountText() const;
+  // Locked (the idle lock, issue 18): no patient data on screen and no action enabled until
+  // unlocked. The work behind it (a capture, a fit) goes on.
+  void setLocked(bool locked);
+  bool isLocked() const { return m_locked; }
   const LinkStatus& linkStatus() const { return m_link; }
 
   StatusBanner* banner() const { return m_banner; }
@@ -112,6 +121,7 @@ class MainWindow : public QMainWindow {
   // The session's result as an HL7 FHIR R4 bundle; pseudonymised: without the patient's name,
   // birth date or record number (a stable pseudonym instead), for research.
   void exportFhirRequested(bool pseudonymise);
+  void lockRequested();
 
  private:
   QAction* addAction(Action id, const QString& text, const QKeySequence& shortcut,
@@ -126,6 +136,10 @@ class MainWindow : public QMainWindow {
   SessionContext m_context;
   LinkStatus m_link;
   QString m_databaseNote;
+  bool m_locked = false;
+  bool m_noticeWasShown = false;
+  QLabel* m_account = nullptr;
+  QLabel* m_lockedNote = nullptr;
   StatusBanner* m_banner = nullptr;
   NoticeBar* m_notice = nullptr;
   PatientPanel* m_patients = nullptr;

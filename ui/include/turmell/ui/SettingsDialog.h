@@ -29,6 +29,7 @@ class SettingsDialog : public QDialog {
   QSpinBox* m_trials = nullptr;
   QSpinBox* m_neutral = nullptr;
   QSpinBox* m_maxAge = nullptr;
+  QSpinBox* m_idleLock = nullptr;
   QDoubleSpinBox* m_window = nullptr;
   QDoubleSpinBox* m_repeatability = nullptr;
   QLineEdit* m_profile = nullptr;
