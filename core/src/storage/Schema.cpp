@@ -412,22 +412,27 @@ std::vector<NewTable> version4Tables() {
   };
 }
 
+// A new clinical table: its CREATE and its audit triggers (SQLite's name every column, so they
+// are made from the columns listed with it).
+QStringList createAuditedTable(const NewTable& t, Backend backend) {
+  QStringList s{t.create};
+  if (backend == Backend::Sqlite) {
+    std::vector<Column> cols;
+    for (const QString& c : t.columns) cols.push_back({c, false});
+    for (const char* op : {"INSERT", "UPDATE", "DELETE"})
+      s << sqliteAuditTrigger(t.name, QLatin1String(op), cols);
+  } else {
+    s << QStringLiteral(
+             "CREATE TRIGGER audit_%1 AFTER INSERT OR UPDATE OR DELETE ON %1 FOR EACH ROW "
+             "EXECUTE FUNCTION turmell_audit()")
+             .arg(t.name);
+  }
+  return s;
+}
+
 QStringList version4(Backend backend) {
   QStringList s;
-  for (const NewTable& t : version4Tables()) {
-    s << t.create;
-    if (backend == Backend::Sqlite) {
-      std::vector<Column> cols;
-      for (const QString& c : t.columns) cols.push_back({c, false});
-      for (const char* op : {"INSERT", "UPDATE", "DELETE"})
-        s << sqliteAuditTrigger(t.name, QLatin1String(op), cols);
-    } else {
-      s << QStringLiteral(
-               "CREATE TRIGGER audit_%1 AFTER INSERT OR UPDATE OR DELETE ON %1 FOR EACH ROW "
-               "EXECUTE FUNCTION turmell_audit()")
-               .arg(t.name);
-    }
-  }
+  for (const NewTable& t : version4Tables()) s << createAuditedTable(t, backend);
   s << QStringLiteral(
       "CREATE INDEX calibration_points_by_calibration ON calibration_points(calibration_id)");
   std::vector<UnitRow> units{
@@ -669,18 +674,7 @@ QStringList version10(Backend backend) {
           "IN (0, 1)), created_at TEXT NOT NULL, password_changed_at TEXT NOT NULL)"),
       {"id", "name", "full_name", "role", "password_hash", "disabled", "single_user", "created_at",
        "password_changed_at"}};
-  QStringList s{t.create};
-  if (backend == Backend::Sqlite) {
-    std::vector<Column> cols;
-    for (const QString& c : t.columns) cols.push_back({c, false});
-    for (const char* op : {"INSERT", "UPDATE", "DELETE"})
-      s << sqliteAuditTrigger(t.name, QLatin1String(op), cols);
-  } else {
-    s << QStringLiteral(
-             "CREATE TRIGGER audit_%1 AFTER INSERT OR UPDATE OR DELETE ON %1 FOR EACH ROW "
-             "EXECUTE FUNCTION turmell_audit()")
-             .arg(t.name);
-  }
+  QStringList s = createAuditedTable(t, backend);
   for (const char* column : {"created_at", "password_changed_at"})
     s << QStringLiteral(
              "INSERT INTO units (table_name, column_name, unit) VALUES ('accounts', '%1', "
