@@ -202,10 +202,7 @@ int runAccount(const QStringList& arguments) {
       printError(command, error);
       return kExitDataError;
     }
-    if (const QString why = storage::checkPassword(*password); !why.isEmpty()) {
-      printError(command, why);
-      return kExitDataError;
-    }
+    // (addAccount and setAccountPassword refuse a weak password with their own message.)
     if (add) {
       const auto added = storage::addAccount(
           *db, {name, parser.value(fullName).trimmed(), *newRole, *password, false}, &error);

@@ -119,11 +119,10 @@ int runCapture(const QStringList& arguments) {
     printError(command, report.message);
     return kExitDataError;
   }
-  if (auto exit = signIn(parser, signInOptions, *db, command, storage::Permission::Measure))
+  storage::AccessMode mode = storage::AccessMode::Unprotected;
+  if (auto exit = signIn(parser, signInOptions, *db, command, storage::Permission::Measure, &mode))
     return *exit;
   if (!parser.isSet(simulate)) {
-    storage::AccessMode mode = storage::AccessMode::Unprotected;
-    if (auto exit = accessModeOf(*db, command, &mode)) return *exit;
     if (mode == storage::AccessMode::SingleUser) {
       printError(command, QStringLiteral("%1 is a demo database, for simulated sessions only: "
                                          "measure patients in a database with accounts")

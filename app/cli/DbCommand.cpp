@@ -112,22 +112,17 @@ int runCheck(const QStringList& arguments) {
 
   // Read-only: the file is never created, migrated or recovered; a file the user may only read
   // is checked as well.
-  storage::OpenOptions options;
-  options.readOnly = true;
-  options.migrate = false;
-  options.recoverInterrupted = false;
-  options.checkIntegrity = false;  // the full integrity check below reports instead
-  options.backupBeforeMigration = false;
+  // (No quick_check: the full integrity check below reports instead.)
   storage::OpenReport report;
-  auto db = storage::Database::open(config, options, &report);
+  auto db = storage::Database::open(config, storage::OpenOptions::asItIs(), &report);
   if (!db) {
     printError(command, report.message);
     return kExitDataError;
   }
-  if (auto exit = signIn(parser, signInOptions, *db, command, storage::Permission::Administer))
-    return *exit;
   storage::AccessMode access = storage::AccessMode::Unprotected;
-  if (auto exit = accessModeOf(*db, command, &access)) return *exit;
+  if (auto exit =
+          signIn(parser, signInOptions, *db, command, storage::Permission::Administer, &access))
+    return *exit;
 
   QString integrity = QStringLiteral("ok");
   if (db->backend() == storage::Backend::Sqlite) {
@@ -327,17 +322,12 @@ int runBackupOrRestore(const QStringList& arguments, bool restore) {
   // gone or cannot be opened: what a restore is for) of the backup restored. A file that opens
   // as neither is left to the backup's own checks, which refuse it.
   {
-    storage::OpenOptions readOnly;
-    readOnly.readOnly = true;
-    readOnly.migrate = false;
-    readOnly.recoverInterrupted = false;
-    readOnly.backupBeforeMigration = false;
-    readOnly.checkIntegrity = false;
     QStringList candidates{config.sqlitePath};
     if (restore) candidates << parser.value(file);
     for (const QString& path : candidates) {
       if (!QFileInfo(path).isFile()) continue;
-      auto db = storage::Database::open(storage::DatabaseConfig::sqlite(path), readOnly);
+      auto db = storage::Database::open(storage::DatabaseConfig::sqlite(path),
+                                        storage::OpenOptions::asItIs());
       if (!db) continue;
       if (auto exit = signIn(parser, signInOptions, *db, command, storage::Permission::Administer))
         return *exit;

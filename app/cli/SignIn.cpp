@@ -136,14 +136,14 @@ std::optional<int> accessModeOf(storage::Database& db, const QString& command,
 
 std::optional<int> signIn(const QCommandLineParser& parser, const SignInOptions& options,
                           storage::Database& db, const QString& command, storage::Permission needed,
-                          std::optional<storage::Account>* signedIn) {
-  if (signedIn) signedIn->reset();
+                          storage::AccessMode* modeOut) {
   if (parser.isSet(options.passwordFile) && !parser.isSet(options.user)) {
     printError(command, QStringLiteral("--password-file needs --user NAME"));
     return kExitUsage;
   }
   storage::AccessMode mode = storage::AccessMode::Unprotected;
   if (auto exit = accessModeOf(db, command, &mode)) return *exit;
+  if (modeOut) *modeOut = mode;
 
   std::optional<storage::Account> account;
   if (parser.isSet(options.user)) {
@@ -170,12 +170,11 @@ std::optional<int> signIn(const QCommandLineParser& parser, const SignInOptions&
     account = in.account;
   } else if (mode == storage::AccessMode::SingleUser) {
     QString error;
-    const auto all = storage::listAccounts(db, &error);
-    if (!all || all->size() != 1) {
-      printError(command, error.isEmpty() ? QStringLiteral("cannot read the accounts") : error);
+    account = storage::singleUserAccount(db, &error);
+    if (!account) {
+      printError(command, error);
       return kExitDataError;
     }
-    account = all->front();
   } else if (mode == storage::AccessMode::Accounts) {
     printError(command,
                QStringLiteral("%1 has accounts: sign in with --user NAME (and --password-file "
@@ -190,7 +189,6 @@ std::optional<int> signIn(const QCommandLineParser& parser, const SignInOptions&
     }
     storage::actAs(db, *account);
   }
-  if (signedIn) *signedIn = account;
   return std::nullopt;
 }
 

@@ -33,11 +33,11 @@ std::optional<QByteArray> readSecret(const QString& file, const QString& prompt,
 // as nobody on a database without accounts) and checks that its role allows `needed`. From then
 // on `db` records the account in the audit log. Returns the exit code to stop with (after its
 // one-line message): kExitUsage when a database with accounts gets no --user, kExitDataError for
-// a wrong name or password, a disabled account or a role that may not do this. `*signedIn` (if
-// given) receives the account, none on a database without accounts.
+// a wrong name or password, a disabled account or a role that may not do this. `*mode` (if
+// given) receives the database's access mode.
 std::optional<int> signIn(const QCommandLineParser& parser, const SignInOptions& options,
                           storage::Database& db, const QString& command, storage::Permission needed,
-                          std::optional<storage::Account>* signedIn = nullptr);
+                          storage::AccessMode* mode = nullptr);
 
 // The access mode of `db`, or exit kExitDataError after the message.
 std::optional<int> accessModeOf(storage::Database& db, const QString& command,

@@ -71,13 +71,7 @@ namespace {
 // belongs to it alone.
 std::unique_ptr<storage::Database> openReadOnly(const storage::DatabaseConfig& config,
                                                 storage::OpenReport* report) {
-  storage::OpenOptions options;
-  options.readOnly = true;
-  options.migrate = false;
-  options.recoverInterrupted = false;
-  options.checkIntegrity = false;
-  options.backupBeforeMigration = false;
-  return storage::Database::open(config, options, report);
+  return storage::Database::open(config, storage::OpenOptions::asItIs(), report);
 }
 
 QString trialStatusText(storage::TrialStatus status) {

@@ -2,7 +2,6 @@
 
 #include <sodium.h>
 
-#include <QDateTime>
 #include <QRegularExpression>
 #include <QSqlQuery>
 
@@ -22,10 +21,6 @@ bool sodiumReady() {
   return ready;
 }
 
-QString nowUtc() {
-  return QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss.zzzZ"));
-}
-
 const char* kColumns =
     "id, name, full_name, role, disabled, single_user, created_at, password_changed_at";
 
@@ -43,15 +38,6 @@ Account accountFrom(const QSqlQuery& q) {
 }
 
 bool hasAccountsTable(Database& db) { return db.schemaVersion() >= 10; }
-
-// The stored hash of `name`, or empty.
-QString storedHash(Database& db, const QString& name) {
-  QSqlQuery q(db.connection());
-  q.prepare(QStringLiteral("SELECT password_hash FROM accounts WHERE name = ?"));
-  q.addBindValue(name);
-  if (!q.exec() || !q.next()) return {};
-  return q.value(0).toString();
-}
 
 // A hash to verify unknown names against, so that they take as long as known ones.
 const QString& dummyHash() {
@@ -174,6 +160,20 @@ std::optional<AccessMode> accessMode(Database& db, QString* error) {
   return AccessMode::Accounts;
 }
 
+std::optional<Account> singleUserAccount(Database& db, QString* error) {
+  QSqlQuery q(db.connection());
+  if (!q.exec(QStringLiteral("SELECT %1 FROM accounts WHERE single_user = 1 AND disabled = 0")
+                  .arg(QLatin1String(kColumns)))) {
+    if (error) *error = QStringLiteral("cannot read the accounts: %1").arg(sql::errorText(q));
+    return std::nullopt;
+  }
+  if (!q.next()) {
+    if (error) *error = QStringLiteral("%1 has no demo account").arg(db.config().describe());
+    return std::nullopt;
+  }
+  return accountFrom(q);
+}
+
 std::optional<std::vector<Account>> listAccounts(Database& db, QString* error) {
   std::vector<Account> out;
   if (!hasAccountsTable(db)) return out;
@@ -224,7 +224,7 @@ std::optional<Account> addAccount(Database& db, const NewAccount& account, QStri
           if (e) *e = QStringLiteral("there is already an account called %1").arg(account.name);
           return false;
         }
-        const QString now = nowUtc();
+        const QString now = sql::nowUtcText();
         QSqlQuery q(c);
         q.prepare(QStringLiteral(
             "INSERT INTO accounts (name, full_name, role, password_hash, disabled, single_user, "
@@ -296,7 +296,7 @@ bool setAccountPassword(Database& db, const QString& name, const QByteArray& pas
         u.prepare(QStringLiteral(
             "UPDATE accounts SET password_hash = ?, password_changed_at = ? WHERE name = ?"));
         u.addBindValue(hash);
-        u.addBindValue(nowUtc());
+        u.addBindValue(sql::nowUtcText());
         u.addBindValue(name);
         if (!sql::execPrepared(u, e)) return false;
         if (u.numRowsAffected() != 1) {
@@ -310,13 +310,23 @@ bool setAccountPassword(Database& db, const QString& name, const QByteArray& pas
 
 SignIn authenticate(Database& db, const QString& name, const QByteArray& password) {
   SignIn out;
-  QString error;
-  const std::optional<Account> account = findAccount(db, name, &error);
-  if (!error.isEmpty()) {
-    out.message = QStringLiteral("cannot read the accounts: %1").arg(error);
-    return out;
+  std::optional<Account> account;
+  QString hash;
+  if (hasAccountsTable(db)) {
+    QSqlQuery q(db.connection());
+    q.prepare(QStringLiteral("SELECT %1, password_hash FROM accounts WHERE name = ?")
+                  .arg(QLatin1String(kColumns)));
+    q.addBindValue(name);
+    QString error;
+    if (!sql::execPrepared(q, &error)) {
+      out.message = QStringLiteral("cannot read the accounts: %1").arg(error);
+      return out;
+    }
+    if (q.next()) {
+      account = accountFrom(q);
+      hash = q.value(8).toString();
+    }
   }
-  const QString hash = account ? storedHash(db, name) : QString();
   const bool right = verifyPassword(account ? hash : dummyHash(), password);
   if (!account || !right) {
     out.message = QStringLiteral("the account name or the password is wrong");

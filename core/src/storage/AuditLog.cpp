@@ -1,7 +1,6 @@
 #include "turmell/storage/AuditLog.h"
 
 #include <QCryptographicHash>
-#include <QDateTime>
 #include <QJsonDocument>
 #include <QRegularExpression>
 #include <QSqlQuery>
@@ -48,8 +47,7 @@ bool appendAuditEvent(QSqlDatabase& connection, const AuditEvent& event, QString
   q.prepare(QStringLiteral(
       "INSERT INTO audit_log (at, who, table_name, row_id, operation, old_values, new_values) "
       "VALUES (?, ?, ?, ?, ?, NULL, ?)"));
-  q.addBindValue(
-      QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss.zzzZ")));
+  q.addBindValue(sql::nowUtcText());
   q.addBindValue(event.who);
   q.addBindValue(event.table);
   q.addBindValue(event.rowId);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QDateTime>
 #include <QLoggingCategory>
 #include <QSqlDatabase>
 #include <QSqlError>
@@ -64,6 +65,11 @@ inline std::optional<double> optDouble(const QVariant& v) {
 inline std::optional<qint64> optInt(const QVariant& v) {
   if (v.isNull()) return std::nullopt;
   return v.toLongLong();
+}
+
+// Now, UTC, in the audit triggers' format ("2026-12-21T10:31:30.123Z", ms).
+inline QString nowUtcText() {
+  return QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss.zzzZ"));
 }
 
 // Text or NULL for an empty string.

@@ -78,6 +78,11 @@ QString toString(AccessMode mode);
 // No value (and *error) when the accounts cannot be read.
 std::optional<AccessMode> accessMode(Database& db, QString* error = nullptr);
 
+// The demo account of a single-user database, which acts without a sign-in (for a database whose
+// accessMode is SingleUser). No value (and *error) when there is none or the accounts cannot be
+// read.
+std::optional<Account> singleUserAccount(Database& db, QString* error = nullptr);
+
 // Every account, by name. No value (and *error) when they cannot be read.
 std::optional<std::vector<Account>> listAccounts(Database& db, QString* error = nullptr);
 // The account called `name`, no value when there is none (or the read fails; *error says).

@@ -40,6 +40,20 @@ struct OpenOptions {
   // (schemaVersion() says which). Works on a file the user may only read. Implies !migrate,
   // !recoverInterrupted, !backupBeforeMigration.
   bool readOnly = false;
+
+  // Reading as it is, on either backend (db check, a worker's reads, a sign-in before a backup):
+  // readOnly, and — since readOnly applies to SQLite files only — no migration, recovery or
+  // pre-migration backup on a PostgreSQL schema either. No quick_check: a caller that wants the
+  // integrity runs its own (db check the full one).
+  static OpenOptions asItIs() {
+    OpenOptions o;
+    o.readOnly = true;
+    o.migrate = false;
+    o.recoverInterrupted = false;
+    o.checkIntegrity = false;
+    o.backupBeforeMigration = false;
+    return o;
+  }
 };
 
 struct OpenReport {
