@@ -62,34 +62,40 @@ bool SessionController::signInAtStart(bool offerAdministratorNow) {
     connect(m_idle, &IdleWatcher::idle, this, &SessionController::lock);
     connect(&m_window, &ui::MainWindow::lockRequested, this, &SessionController::lock);
   }
-  switch (m_access) {
-    case storage::AccessMode::Accounts: {
-      ui::SignInDialog dialog(
-          ui::SignInDialog::Purpose::SignIn, m_databaseConfig.describe(),
-          [this](const QString& name, const QString&, const QByteArray& password) {
-            return checkSignIn(name, password);
-          },
-          &m_window);
-      if (dialog.exec() != QDialog::Accepted) return false;
-      break;
-    }
-    case storage::AccessMode::SingleUser: {
-      const auto all = storage::listAccounts(*m_database, &error);
-      if (all && all->size() == 1) signInAs(all->front());
-      break;
-    }
-    case storage::AccessMode::Unprotected:
-      m_window.setAccountText(tr("No accounts"));
-      if (offerAdministratorNow)
-        m_window.notice()->showNotice(
-            tr("These records have no accounts: anyone who can open them can read and change "
-               "every patient."),
-            ui::NoticeBar::Level::Warning, tr("Create the administrator…"),
-            [this] { offerAdministrator(); });
-      break;
-  }
-  updateIdleLock();
+  takeAccessMode();
+  if (m_access == storage::AccessMode::Accounts && !askSignIn(ui::SignInDialog::Purpose::SignIn))
+    return false;
+  if (m_access == storage::AccessMode::Unprotected && offerAdministratorNow)
+    m_window.notice()->showNotice(
+        tr("These records have no accounts: anyone who can open them can read and change every "
+           "patient."),
+        ui::NoticeBar::Level::Warning, tr("Create the administrator…"),
+        [this] { offerAdministrator(); });
+  updateIdleLock();  // after the sign-in: the lock does not ask over it
   return true;
+}
+
+void SessionController::takeAccessMode() {
+  m_account.reset();
+  m_databaseConfig.account.clear();
+  m_databaseConfig.accountRole.clear();
+  m_window.setAccountText(QString());
+  if (m_access == storage::AccessMode::SingleUser) {
+    if (const auto demo = storage::singleUserAccount(*m_database)) signInAs(*demo);
+  } else if (m_access == storage::AccessMode::Unprotected) {
+    m_window.setAccountText(tr("No accounts"));
+  }
+}
+
+bool SessionController::askSignIn(ui::SignInDialog::Purpose purpose) {
+  ui::SignInDialog dialog(
+      purpose, m_databaseConfig.describe(),
+      [this](const QString& name, const QString&, const QByteArray& password) {
+        return checkSignIn(name, password);
+      },
+      &m_window);
+  if (m_account) dialog.setName(m_account->name);
+  return dialog.exec() == QDialog::Accepted;
 }
 
 void SessionController::offerAdministrator() {
@@ -130,14 +136,7 @@ void SessionController::updateIdleLock() {
 void SessionController::lock() {
   if (m_access != storage::AccessMode::Accounts || m_window.isLocked()) return;
   m_window.setLocked(true);
-  ui::SignInDialog dialog(
-      ui::SignInDialog::Purpose::Unlock, m_databaseConfig.describe(),
-      [this](const QString& name, const QString&, const QByteArray& password) {
-        return checkSignIn(name, password);
-      },
-      &m_window);
-  if (m_account) dialog.setName(m_account->name);
-  dialog.exec();
+  askSignIn(ui::SignInDialog::Purpose::Unlock);  // no way around it but a password
   m_window.setLocked(false);
   if (m_idle) m_idle->restart();
 }
@@ -154,19 +153,9 @@ bool SessionController::administering() {
 }
 
 void SessionController::accountsChanged() {
-  m_account.reset();
-  m_databaseConfig.account.clear();
-  m_databaseConfig.accountRole.clear();
-  const auto mode = storage::accessMode(*m_database);
-  m_access = mode.value_or(storage::AccessMode::Accounts);
-  if (m_access == storage::AccessMode::SingleUser) {
-    if (const auto all = storage::listAccounts(*m_database); all && all->size() == 1)
-      signInAs(all->front());
-  } else if (m_access == storage::AccessMode::Unprotected) {
-    m_window.setAccountText(tr("No accounts"));
-  } else {
-    m_window.setAccountText(QString());
-  }
+  // Accounts that cannot be read are taken as accounts: the lock then asks.
+  m_access = storage::accessMode(*m_database).value_or(storage::AccessMode::Accounts);
+  takeAccessMode();
   updateIdleLock();
   // The restored records' own accounts: whoever works on signs in to them.
   lock();

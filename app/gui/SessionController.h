@@ -33,6 +33,7 @@
 #include "turmell/ui/CaptureView.h"
 #include "turmell/ui/ConnectionDialog.h"
 #include "turmell/ui/MainWindow.h"
+#include "turmell/ui/SignInDialog.h"
 #include "turmell/ui/ViewState.h"
 
 class QTextDocument;
@@ -107,6 +108,11 @@ class SessionController : public QObject {
 
  private:
   void signInAs(const storage::Account& account);
+  // Nobody signed in, then what m_access gives without a dialog: a demo database's account, or
+  // "No accounts".
+  void takeAccessMode();
+  // The sign-in or unlock dialog, prefilled with the account signed in; true when one signed in.
+  bool askSignIn(ui::SignInDialog::Purpose purpose);
   // The sign-in dialog's check: the refusal, translated, or empty when `name` signed in.
   QString checkSignIn(const QString& name, const QByteArray& password);
   void offerAdministrator();
