@@ -98,11 +98,14 @@ class ReportExportTest : public ::testing::Test {
     EXPECT_TRUE(answered) << "no save dialog was shown";
   }
 
+  // The records, opened beside the window's own connection (independently of the GUI).
+  std::unique_ptr<storage::Database> openRecords() {
+    return storage::Database::open(storage::DatabaseConfig::sqlite(m_dbPath));
+  }
+
   // The newest stored result of the demo session, read independently of the GUI.
   std::optional<storage::Result> storedResult() {
-    QString error;
-    const auto config = storage::DatabaseConfig::fromString(m_dbPath, &error);
-    auto db = storage::Database::open(*config);
+    auto db = openRecords();
     if (!db) return std::nullopt;
     storage::ClinicalRecords records(*db);
     for (const storage::Patient& p : records.patients()) {
@@ -186,9 +189,7 @@ TEST_F(ReportExportTest, TheC3dExportedFromTheSessionMenuHoldsEveryUsedPose) {
 
   // The frames the file must hold, counted from the records: every pose with status ok of every
   // accepted trial (docs/interoperability.md), independently of the exporter.
-  QString error;
-  const auto config = storage::DatabaseConfig::fromString(m_dbPath, &error);
-  auto db = storage::Database::open(*config);
+  auto db = openRecords();
   ASSERT_TRUE(db);
   storage::ClinicalRecords records(*db);
   qint64 sessionId = -1;
@@ -243,9 +244,7 @@ TEST_F(ReportExportTest, ThePseudonymisedC3dNamesNobody) {
   EXPECT_TRUE(m_window->notice()->text().contains(QStringLiteral("pseudonymised")))
       << m_window->notice()->text().toStdString();
 
-  QString error;
-  const auto config = storage::DatabaseConfig::fromString(m_dbPath, &error);
-  auto db = storage::Database::open(*config);
+  auto db = openRecords();
   ASSERT_TRUE(db);
   storage::ClinicalRecords records(*db);
   const auto patients = records.patients();
@@ -278,9 +277,7 @@ TEST_F(ReportExportTest, TheOpenSimModelExportedFromTheSessionMenuIsWrittenAndAu
   ASSERT_TRUE(exportOsim->isEnabled());
   // The demo registers the simulated patient's malleoli, as the wizard would.
   {
-    QString error;
-    const auto config = storage::DatabaseConfig::fromString(m_dbPath, &error);
-    auto db = storage::Database::open(*config);
+    auto db = openRecords();
     ASSERT_TRUE(db);
     storage::ClinicalRecords records(*db);
     const acquisition::SimulatedDevice device{acquisition::SimulatorOptions{}};
@@ -331,9 +328,7 @@ TEST_F(ReportExportTest, TheOpenSimModelExportedFromTheSessionMenuIsWrittenAndAu
   EXPECT_NE(written, in.readAll());
   EXPECT_TRUE(written.contains("<CustomJoint name=\"ankle_r\">")) << "the model's joints stay";
 
-  QString error;
-  const auto config = storage::DatabaseConfig::fromString(m_dbPath, &error);
-  auto db = storage::Database::open(*config);
+  auto db = openRecords();
   ASSERT_TRUE(db);
   bool audited = false;
   for (const storage::AuditEntry& e : storage::auditEntries(*db, QStringLiteral("sessions")))
@@ -397,9 +392,7 @@ TEST_F(ReportExportTest, TheFhirBundlesExportedFromTheSessionMenuCarryTheResult)
   EXPECT_TRUE(research.contains("urn:turmell:pseudonym"));
   EXPECT_EQ(observationValues(research), values) << "the same values, without the identity";
 
-  QString error;
-  const auto config = storage::DatabaseConfig::fromString(m_dbPath, &error);
-  auto db = storage::Database::open(*config);
+  auto db = openRecords();
   ASSERT_TRUE(db);
   int audited = 0;
   for (const storage::AuditEntry& e : storage::auditEntries(*db, QStringLiteral("sessions")))
