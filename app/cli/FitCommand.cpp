@@ -394,6 +394,15 @@ int runFit(const QStringList& arguments) {
                     {QStringLiteral("angle_correlation"), d.angleCorrelation},
                     {QStringLiteral("two_explanations"), d.ambiguous},
                     {QStringLiteral("prior_informed"), r.priorInformed}};
+    // A slipped base's translation, fitted per offset group of the input (Poses.h).
+    if (!r.offsets_mm.empty()) {
+      QJsonArray offsets;
+      for (const auto& [group, offset] : r.offsets_mm)
+        offsets.append(QJsonObject{
+            {QStringLiteral("group"), group},
+            {QStringLiteral("offset_mm"), QJsonArray{offset.x(), offset.y(), offset.z()}}});
+      out.insert(QStringLiteral("offsets"), offsets);
+    }
     if (r.priorInformed && r.dataOnly) {
       // The prior never replaces the data-only result silently: its axes, verdicts, ROM and
       // angles stay beside the prior-informed ones.

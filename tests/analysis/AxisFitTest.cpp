@@ -232,6 +232,90 @@ TEST(PoeFit, UsesPerSampleInformationWhenGiven) {
               0.15 * plain.tc.directionCi95_deg);
 }
 
+// The second half of the flexion trial as a slipped base leaves it once the base gyro's rotation
+// is undone (device/SlipReframe.h): every vertex short of its true place by f·s, f the slip's
+// progress growing from 0 to 1 over that half, s the slip's translation.
+struct SlippedFlexion {
+  std::vector<LabelledPose> poses;
+  Eigen::Vector3d shift_mm;
+};
+
+SlippedFlexion slipFlexion(const Simulation& sim, const SimulationOptions& o, int group) {
+  SlippedFlexion out{sim.poses, Eigen::Vector3d(0.0, 2.0, -2.0)};
+  const int first = o.neutralSamples + o.flexionSamples / 2;
+  const int last = o.neutralSamples + o.flexionSamples - 1;
+  for (int i = first; i <= last; ++i) {
+    LabelledPose& p = out.poses[static_cast<std::size_t>(i)];
+    EXPECT_EQ(p.trial, Trial::Flexion);
+    const double f = static_cast<double>(i - first) / static_cast<double>(last - first);
+    const Eigen::Vector3d d = -f * out.shift_mm;
+    p = makePose(p.trial, p.points.A + d, p.points.B + d, p.points.C + d);
+    if (group >= 0) {
+      p.offsetGroup = group;
+      p.offsetScale = f;
+    }
+  }
+  return out;
+}
+
+TEST(PoeFit, EstimatesTheTranslationOfASlippedBaseWithTheAxes) {
+  // Each sample knows how far the slip had gone (offsetScale), not where the base went: the fit
+  // estimates that one 3-vector with the axes and ends where the fit of the unslipped data does.
+  SimulationOptions o;
+  o.noise_mm = 0.2;
+  o.flexionSamples = 200;
+  o.inversionSamples = 200;
+  const Simulation sim = simulateTrials(o);
+  const FitResult clean = fitAnkleAxes(sim.poses);
+  const SlippedFlexion declared = slipFlexion(sim, o, 7);
+  const FitResult fitted = fitAnkleAxes(declared.poses);
+  const FitResult ignored = fitAnkleAxes(slipFlexion(sim, o, -1).poses);
+  ASSERT_TRUE(clean.ok() && fitted.ok() && ignored.ok()) << fitted.message.toStdString();
+
+  ASSERT_EQ(fitted.offsets_mm.size(), 1u);
+  EXPECT_EQ(fitted.offsets_mm.front().first, 7);
+  EXPECT_LT((fitted.offsets_mm.front().second - declared.shift_mm).norm(), 0.3);
+  EXPECT_TRUE(clean.offsets_mm.empty());
+  const double cleanTc = angleDeg(clean.tc.line.direction, sim.truth.tc.direction);
+  const double fittedTc = angleDeg(fitted.tc.line.direction, sim.truth.tc.direction);
+  const double ignoredTc = angleDeg(ignored.tc.line.direction, sim.truth.tc.direction);
+  // The same noise: the three extra unknowns cost little; the undeclared shift bends the axis.
+  EXPECT_LT(angleDeg(fitted.tc.line.direction, clean.tc.line.direction),
+            0.5 * clean.tc.directionCi95_deg);
+  EXPECT_LT(fittedTc, 1.5 * cleanTc + 0.1);
+  EXPECT_GT(ignoredTc, 2.0 * fittedTc);
+  // The unknown translation widens the interval of the axis it was estimated with, a little.
+  EXPECT_GE(fitted.tc.directionCi95_deg, 0.99 * clean.tc.directionCi95_deg);
+  EXPECT_LT(fitted.tc.directionCi95_deg, 1.5 * clean.tc.directionCi95_deg);
+  EXPECT_LT(fitted.rms_mm, 1.05 * clean.rms_mm);
+}
+
+TEST(PoeFit, TheSchurCovarianceCarriesTheOffsetUnknowns) {
+  // Above 2000 moving samples the covariance comes from the Schur complement, whose shared block
+  // now includes the offset: its intervals agree with those of ceres::Covariance on the same
+  // problem thinned below that size (scaled by the square root of the sample ratio).
+  SimulationOptions o;
+  o.noise_mm = 0.2;
+  o.flexionSamples = 1200;
+  o.inversionSamples = 1000;
+  const Simulation sim = simulateTrials(o);
+  const SlippedFlexion declared = slipFlexion(sim, o, 0);
+  const FitResult big = fitAnkleAxes(declared.poses);
+  ASSERT_TRUE(big.ok()) << big.message.toStdString();
+  ASSERT_EQ(big.offsets_mm.size(), 1u);
+  EXPECT_LT((big.offsets_mm.front().second - declared.shift_mm).norm(), 0.15);
+  std::vector<LabelledPose> thinned;
+  for (std::size_t i = 0; i < declared.poses.size(); ++i)
+    if (declared.poses[i].trial == Trial::Neutral || i % 2 == 0)
+      thinned.push_back(declared.poses[i]);
+  const FitResult small = fitAnkleAxes(thinned);
+  ASSERT_TRUE(small.ok()) << small.message.toStdString();
+  ASSERT_GT(big.tc.directionCi95_deg, 0.0);
+  const double ratio = small.tc.directionCi95_deg / big.tc.directionCi95_deg;
+  EXPECT_NEAR(ratio, std::sqrt(2.0), 0.25);
+  EXPECT_NEAR(small.st.directionCi95_deg / big.st.directionCi95_deg, std::sqrt(2.0), 0.25);
+}
+
 // The malleoli that eqs. 42–43 map onto the simulated model's M1 and M2.
 std::optional<MalleolarEstimate> registrationOf(const SimulationOptions& o) {
   const kinematics::AnkleModel ankle(o.anthropometry);

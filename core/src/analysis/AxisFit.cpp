@@ -664,6 +664,7 @@ FitResult fitPoe(const std::vector<LabelledPose>& poses, const FitOptions& o,
         std::remainder(s2 * fin.angles_rad[i].y(), 2.0 * geometry::kPi) * 180.0 / geometry::kPi);
   }
 
+  result.offsets_mm = fin.offsets_mm;
   result.rms_mm = std::sqrt(fin.sumSquares / (3.0 * static_cast<double>(poses.size())));
   detail::checkResiduals(result, poses, fin.residualNorms, robustScale, o);
   // σ² from the residuals of the samples the loss keeps (all of them without it), over their
@@ -674,7 +675,7 @@ FitResult fitPoe(const std::vector<LabelledPose>& poses, const FitOptions& o,
   } else {
     std::vector<bool> down(poses.size(), false);
     for (int i : result.diagnostics.downweighted) down[static_cast<std::size_t>(i)] = true;
-    double sum = 0.0, m = 0.0, n = 17.0;
+    double sum = 0.0, m = 0.0, n = 17.0 + 3.0 * static_cast<double>(fin.offsets_mm.size());
     for (std::size_t i = 0; i < poses.size(); ++i) {
       if (down[i]) continue;
       sum += fin.residualNorms[i] * fin.residualNorms[i];

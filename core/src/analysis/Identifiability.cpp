@@ -157,12 +157,13 @@ void checkResiduals(FitResult& r, const std::vector<LabelledPose>& poses,
       if (norms[i] > robustScale_mm) d.downweighted.push_back(static_cast<int>(i));
   }
   // Expected RMS 3D distance per vertex for Gaussian noise of the robust σ: the residuals keep
-  // m − n of the m = 9N degrees of freedom (n = 17 + 2 per moving sample).
+  // m − n of the m = 9N degrees of freedom (n = 17 + 2 per moving sample + 3 per offset group).
   const double N = static_cast<double>(poses.size());
   double moving = 0.0;
   for (const LabelledPose& p : poses) moving += p.trial != Trial::Neutral ? 1.0 : 0.0;
   const double m = 9.0 * N;
-  const double dofShare = std::max(m - 17.0 - 2.0 * moving, 1.0) / m;
+  const double offsets = 3.0 * static_cast<double>(r.offsets_mm.size());
+  const double dofShare = std::max(m - 17.0 - 2.0 * moving - offsets, 1.0) / m;
   const double expected = d.robustSigma_mm * std::sqrt(3.0 * dofShare);
   d.residualFlagged = false;
   d.residualWarning.clear();

@@ -97,6 +97,8 @@ std::optional<BootstrapSpread> bootstrapPoe(const std::vector<LabelledPose>& pos
       data[i] = makePose(poses[i].trial, x.A + z.segment<3>(0), x.B + z.segment<3>(3),
                          x.C + z.segment<3>(6));
       data[i].sqrtInformation = poses[i].sqrtInformation;
+      data[i].offsetGroup = poses[i].offsetGroup;
+      data[i].offsetScale = poses[i].offsetScale;
     }
     PoeSolveInput mine = in;
     mine.poses = &data;

@@ -2,7 +2,9 @@
 
 #include <Eigen/Dense>
 #include <QLoggingCategory>
+#include <array>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <mutex>
 
@@ -54,9 +56,10 @@ struct MovingSampleResidual {
   std::optional<Eigen::Matrix<double, 9, 9>> sqrtInformation;
   AxisChart tc, st;
 
+  // `shift` (null: none) is added to every observed vertex: see ShiftedMovingResidual.
   template <typename T>
-  bool operator()(const T* theta, const T* w1, const T* ab1, const T* w2, const T* ab2, const T* X0,
-                  T* residual) const {
+  bool evaluate(const T* theta, const T* w1, const T* ab1, const T* w2, const T* ab2, const T* X0,
+                const T* shift, T* residual) const {
     T q1[3], q2[3];
     tc.point(ab1, q1);
     st.point(ab2, q2);
@@ -65,11 +68,19 @@ struct MovingSampleResidual {
       T u[3], p[3];
       rotateAbout(w2, q2, theta[1], X0 + 3 * v, u);
       rotateAbout(w1, q1, theta[0], u, p);
-      for (int k = 0; k < 3; ++k) r[3 * v + k] = p[k] - T(observed[3 * v + k]);
+      for (int k = 0; k < 3; ++k) {
+        r[3 * v + k] = p[k] - T(observed[3 * v + k]);
+        if (shift) r[3 * v + k] -= shift[k];
+      }
     }
     if (sqrtInformation) r = sqrtInformation->cast<T>() * r;
     for (int i = 0; i < 9; ++i) residual[i] = r[i];
     return true;
+  }
+  template <typename T>
+  bool operator()(const T* theta, const T* w1, const T* ab1, const T* w2, const T* ab2, const T* X0,
+                  T* residual) const {
+    return evaluate(theta, w1, ab1, w2, ab2, X0, static_cast<const T*>(nullptr), residual);
   }
 };
 
@@ -79,12 +90,45 @@ struct NeutralSampleResidual {
   std::optional<Eigen::Matrix<double, 9, 9>> sqrtInformation;
 
   template <typename T>
-  bool operator()(const T* X0, T* residual) const {
+  bool evaluate(const T* X0, const T* shift, T* residual) const {
     Eigen::Matrix<T, 9, 1> r;
-    for (int i = 0; i < 9; ++i) r[i] = X0[i] - T(observed[i]);
+    for (int i = 0; i < 9; ++i) {
+      r[i] = X0[i] - T(observed[i]);
+      if (shift) r[i] -= shift[i % 3];
+    }
     if (sqrtInformation) r = sqrtInformation->cast<T>() * r;
     for (int i = 0; i < 9; ++i) residual[i] = r[i];
     return true;
+  }
+  template <typename T>
+  bool operator()(const T* X0, T* residual) const {
+    return evaluate(X0, static_cast<const T*>(nullptr), residual);
+  }
+};
+
+// A sample re-expressed after a base slip (LabelledPose::offsetGroup): its true vertices are the
+// observed ones plus scale · s, s its group's unknown offset (the slip's translation, base frame,
+// mm), one more parameter block shared by the group's samples.
+struct ShiftedMovingResidual {
+  MovingSampleResidual sample;
+  double scale = 0.0;
+
+  template <typename T>
+  bool operator()(const T* theta, const T* w1, const T* ab1, const T* w2, const T* ab2, const T* X0,
+                  const T* s, T* residual) const {
+    const T shift[3] = {T(scale) * s[0], T(scale) * s[1], T(scale) * s[2]};
+    return sample.evaluate(theta, w1, ab1, w2, ab2, X0, shift, residual);
+  }
+};
+
+struct ShiftedNeutralResidual {
+  NeutralSampleResidual sample;
+  double scale = 0.0;
+
+  template <typename T>
+  bool operator()(const T* X0, const T* s, T* residual) const {
+    const T shift[3] = {T(scale) * s[0], T(scale) * s[1], T(scale) * s[2]};
+    return sample.evaluate(X0, shift, residual);
   }
 };
 
@@ -193,8 +237,8 @@ bool sagittalJacobian(const AxisChart& chart, const double* w, const double* ab,
 }
 
 // Tangent size of the shared blocks: two directions (2 each), two chart points (2 each), the
-// neutral vertices (9).
-constexpr int kGlobalTangent = 17;
+// neutral vertices (9); each offset group (LabelledPose::offsetGroup) adds 3 after them.
+constexpr int kAxesAndNeutralTangent = 17;
 // Above this many moving samples the covariance comes from the Schur complement of JᵀJ (the
 // θ blocks are 2 × 2 and independent given the shared blocks) instead of ceres::Covariance,
 // whose sparse QR of the whole Jacobian takes seconds at 20 000 samples. Both give (JᵀJ)⁻¹.
@@ -205,21 +249,21 @@ constexpr int kSchurCovarianceAbove = 2000;
 // U⁻¹ + U⁻¹ Wᵀ G W U⁻¹ with U = JθᵀJθ, W = JgᵀJθ.
 bool schurCovariance(ceres::Problem& problem, const std::vector<ceres::ResidualBlockId>& ids,
                      ceres::ResidualBlockId priorId, const std::vector<double*>& order,
-                     const std::vector<int>& thetaColumn, const std::vector<int>& wanted,
-                     Eigen::Matrix<double, kGlobalTangent, kGlobalTangent>* G,
+                     int globalTangent, const std::vector<int>& thetaColumn,
+                     const std::vector<int>& wanted, Eigen::MatrixXd* G,
                      std::vector<Eigen::Matrix2d>* angleCov) {
   ceres::Problem::EvaluateOptions eval;
   eval.parameter_blocks = order;
   eval.residual_blocks = ids;
   ceres::CRSMatrix J;
   if (!problem.Evaluate(eval, nullptr, nullptr, nullptr, &J)) return false;
-  using Jg = Eigen::Matrix<double, 9, kGlobalTangent>;
-  Eigen::Matrix<double, kGlobalTangent, kGlobalTangent> S =
-      Eigen::Matrix<double, kGlobalTangent, kGlobalTangent>::Zero();
+  const int g = globalTangent;
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(g, g);
   std::vector<Eigen::Matrix2d> Uinv(wanted.size());
-  std::vector<Eigen::Matrix<double, kGlobalTangent, 2>> W(wanted.size());
+  std::vector<Eigen::MatrixXd> W(wanted.size());
+  Eigen::MatrixXd jg(9, g);
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    Jg jg = Jg::Zero();
+    jg.setZero();
     Eigen::Matrix<double, 9, 2> jt = Eigen::Matrix<double, 9, 2>::Zero();
     for (int rr = 0; rr < 9; ++rr) {
       const int row = static_cast<int>(9 * i) + rr;
@@ -227,7 +271,7 @@ bool schurCovariance(ceres::Problem& problem, const std::vector<ceres::ResidualB
            k < J.rows[static_cast<std::size_t>(row) + 1]; ++k) {
         const int c = J.cols[static_cast<std::size_t>(k)];
         const double v = J.values[static_cast<std::size_t>(k)];
-        if (c < kGlobalTangent)
+        if (c < g)
           jg(rr, c) = v;
         else if (thetaColumn[i] >= 0 && c - thetaColumn[i] >= 0 && c - thetaColumn[i] < 2)
           jt(rr, c - thetaColumn[i]) = v;
@@ -238,7 +282,7 @@ bool schurCovariance(ceres::Problem& problem, const std::vector<ceres::ResidualB
     const Eigen::Matrix2d U = jt.transpose() * jt;
     if (!(U.determinant() > 0.0)) return false;
     const Eigen::Matrix2d Ui = U.inverse();
-    const Eigen::Matrix<double, kGlobalTangent, 2> w = jg.transpose() * jt;
+    const Eigen::MatrixXd w = jg.transpose() * jt;
     S -= w * Ui * w.transpose();
     for (std::size_t k = 0; k < wanted.size(); ++k) {
       if (wanted[k] == static_cast<int>(i)) {
@@ -254,21 +298,21 @@ bool schurCovariance(ceres::Problem& problem, const std::vector<ceres::ResidualB
     priorEval.residual_blocks = {priorId};
     ceres::CRSMatrix P;
     if (!problem.Evaluate(priorEval, nullptr, nullptr, nullptr, &P)) return false;
-    Eigen::Matrix<double, 4, kGlobalTangent> jp = Eigen::Matrix<double, 4, kGlobalTangent>::Zero();
+    Eigen::MatrixXd jp = Eigen::MatrixXd::Zero(4, g);
     for (int rr = 0; rr < P.num_rows; ++rr) {
       for (int k = P.rows[static_cast<std::size_t>(rr)];
            k < P.rows[static_cast<std::size_t>(rr) + 1]; ++k) {
         const int c = P.cols[static_cast<std::size_t>(k)];
-        if (c < kGlobalTangent) jp(rr, c) = P.values[static_cast<std::size_t>(k)];
+        if (c < g) jp(rr, c) = P.values[static_cast<std::size_t>(k)];
       }
     }
     S += jp.transpose() * jp;
   }
-  const Eigen::LDLT<Eigen::Matrix<double, kGlobalTangent, kGlobalTangent>> ldlt(S);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(S);
   if (ldlt.info() != Eigen::Success ||
       !(ldlt.vectorD().minCoeff() > 1e-12 * ldlt.vectorD().maxCoeff()))
     return false;
-  *G = ldlt.solve(Eigen::Matrix<double, kGlobalTangent, kGlobalTangent>::Identity());
+  *G = ldlt.solve(Eigen::MatrixXd::Identity(g, g));
   angleCov->clear();
   for (std::size_t k = 0; k < wanted.size(); ++k)
     angleCov->push_back(Uinv[k] + Uinv[k] * W[k].transpose() * (*G) * W[k] * Uinv[k]);
@@ -329,23 +373,47 @@ PoeSolveOutput solvePoe(const PoeSolveInput& in) {
   ceres::SphereManifold<3> sphere;
 
   auto orderingGroups = std::make_shared<ceres::ParameterBlockOrdering>();
+  // One offset block per offset group among the indices (LabelledPose::offsetGroup), started at
+  // zero; its tangent columns follow the axes' and the neutral vertices'.
+  std::map<int, std::array<double, 3>> offsets;
+  for (int index : in.indices) {
+    const int group = poses[static_cast<std::size_t>(index)].offsetGroup;
+    if (group >= 0) offsets.try_emplace(group, std::array<double, 3>{0.0, 0.0, 0.0});
+  }
+  const int globalTangent = kAxesAndNeutralTangent + 3 * static_cast<int>(offsets.size());
   std::vector<ceres::ResidualBlockId> residualIds;
   std::vector<int> thetaColumn(in.indices.size(), -1);  // in the tangent Jacobian, see below
   int movingSamples = 0;
   int residuals = 0;
-  int tangentParameters = 2 + 2 + 2 + 2 + 9;
+  int tangentParameters = globalTangent;
   for (std::size_t i = 0; i < in.indices.size(); ++i) {
     const LabelledPose& pose = poses[static_cast<std::size_t>(in.indices[i])];
+    double* offset = pose.offsetGroup >= 0 ? offsets.at(pose.offsetGroup).data() : nullptr;
     if (pose.trial == Trial::Neutral) {
-      auto* f = new ceres::AutoDiffCostFunction<NeutralSampleResidual, 9, 9>(
-          new NeutralSampleResidual{stack(pose.points), pose.sqrtInformation});
-      residualIds.push_back(problem.AddResidualBlock(f, loss.get(), X0));
+      NeutralSampleResidual r{stack(pose.points), pose.sqrtInformation};
+      if (offset) {
+        auto* f = new ceres::AutoDiffCostFunction<ShiftedNeutralResidual, 9, 9, 3>(
+            new ShiftedNeutralResidual{std::move(r), pose.offsetScale});
+        residualIds.push_back(problem.AddResidualBlock(f, loss.get(), X0, offset));
+      } else {
+        auto* f = new ceres::AutoDiffCostFunction<NeutralSampleResidual, 9, 9>(
+            new NeutralSampleResidual{std::move(r)});
+        residualIds.push_back(problem.AddResidualBlock(f, loss.get(), X0));
+      }
     } else {
-      auto* f = new ceres::AutoDiffCostFunction<MovingSampleResidual, 9, 2, 3, 2, 3, 2, 9>(
-          new MovingSampleResidual{stack(pose.points), pose.sqrtInformation, tcChart, stChart});
-      residualIds.push_back(
-          problem.AddResidualBlock(f, loss.get(), theta[i].data(), w1, ab1, w2, ab2, X0));
-      thetaColumn[i] = kGlobalTangent + 2 * movingSamples++;
+      MovingSampleResidual r{stack(pose.points), pose.sqrtInformation, tcChart, stChart};
+      if (offset) {
+        auto* f = new ceres::AutoDiffCostFunction<ShiftedMovingResidual, 9, 2, 3, 2, 3, 2, 9, 3>(
+            new ShiftedMovingResidual{std::move(r), pose.offsetScale});
+        residualIds.push_back(
+            problem.AddResidualBlock(f, loss.get(), theta[i].data(), w1, ab1, w2, ab2, X0, offset));
+      } else {
+        auto* f = new ceres::AutoDiffCostFunction<MovingSampleResidual, 9, 2, 3, 2, 3, 2, 9>(
+            new MovingSampleResidual{std::move(r)});
+        residualIds.push_back(
+            problem.AddResidualBlock(f, loss.get(), theta[i].data(), w1, ab1, w2, ab2, X0));
+      }
+      thetaColumn[i] = globalTangent + 2 * movingSamples++;
       orderingGroups->AddElementToGroup(theta[i].data(), 0);
       tangentParameters += 2;
     }
@@ -360,6 +428,7 @@ PoeSolveOutput solvePoe(const PoeSolveInput& in) {
     priorId = problem.AddResidualBlock(f, nullptr, w1, w2);
   }
   for (double* block : {w1, ab1, w2, ab2, X0}) orderingGroups->AddElementToGroup(block, 1);
+  for (auto& [group, offset] : offsets) orderingGroups->AddElementToGroup(offset.data(), 1);
 
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_SCHUR;
@@ -404,6 +473,8 @@ PoeSolveOutput solvePoe(const PoeSolveInput& in) {
   out.angles_rad.resize(in.indices.size());
   for (std::size_t i = 0; i < in.indices.size(); ++i)
     out.angles_rad[i] = Eigen::Vector2d(theta[i][0], theta[i][1]);
+  for (const auto& [group, offset] : offsets)
+    out.offsets_mm.emplace_back(group, Eigen::Vector3d(offset[0], offset[1], offset[2]));
 
   {
     // The residuals without the robust loss (Evaluate applies it unless told not to), for the
@@ -426,11 +497,12 @@ PoeSolveOutput solvePoe(const PoeSolveInput& in) {
   if (!in.computeCovariance) return out;
   if (movingSamples > kSchurCovarianceAbove) {
     std::vector<double*> order{w1, ab1, w2, ab2, X0};
+    for (auto& [group, offset] : offsets) order.push_back(offset.data());
     for (std::size_t i = 0; i < in.indices.size(); ++i)
       if (thetaColumn[i] >= 0) order.push_back(theta[i].data());
-    Eigen::Matrix<double, kGlobalTangent, kGlobalTangent> G;
-    if (!schurCovariance(problem, residualIds, priorId, order, thetaColumn, in.covarianceAngles, &G,
-                         &out.angleCov_rad2))
+    Eigen::MatrixXd G;
+    if (!schurCovariance(problem, residualIds, priorId, order, globalTangent, thetaColumn,
+                         in.covarianceAngles, &G, &out.angleCov_rad2))
       return out;
     finishAxisCovariance(G.topLeftCorner<8, 8>(), tcChart, stChart, w1, ab1, w2, ab2, &out);
     return out;

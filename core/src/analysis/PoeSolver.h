@@ -5,6 +5,7 @@
 #include <array>
 #include <functional>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "turmell/analysis/AxisFit.h"
@@ -44,6 +45,9 @@ struct PoeSolveOutput {
   bool cancelled = false;
   TwoAxisModel model;
   std::vector<Eigen::Vector2d> angles_rad;  // per index
+  // The fitted offset s of each LabelledPose::offsetGroup among the indices (base frame, mm),
+  // by group, ascending.
+  std::vector<std::pair<int, Eigen::Vector3d>> offsets_mm;
   double initialCost = 0.0;
   double finalCost = 0.0;   // ½ Σ r² (after the loss, if any)
   double sumSquares = 0.0;  // Σ r² without the loss

@@ -3,6 +3,7 @@
 #include <QFile>
 #include <QList>
 #include <QStringList>
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -54,11 +55,16 @@ std::variant<std::vector<LabelledPose>, QString> parsePosesCsv(const QByteArray&
       QStringLiteral("trial"), QStringLiteral("A_x"), QStringLiteral("A_y"), QStringLiteral("A_z"),
       QStringLiteral("B_x"),   QStringLiteral("B_y"), QStringLiteral("B_z"), QStringLiteral("C_x"),
       QStringLiteral("C_y"),   QStringLiteral("C_z")};
+  // Two optional columns: a re-expressed base slip's offset group and scale (Poses.h).
+  static const QStringList kOffsetColumns{QStringLiteral("offset_group"),
+                                          QStringLiteral("offset_scale")};
+  static const QStringList kWithOffsets = kColumns + kOffsetColumns;
   std::vector<LabelledPose> poses;
   std::array<QList<int>, 3> linesOf;
   io::CsvReader reader(csv);
   io::CsvRecord record;
   bool seenData = false;
+  std::optional<qsizetype> width;  // from the header, or from the first row
   while (reader.next(&record)) {
     const int lineNo = record.line;
     QStringList& fields = record.fields;
@@ -67,17 +73,23 @@ std::variant<std::vector<LabelledPose>, QString> parsePosesCsv(const QByteArray&
       return io::csvError(lineNo, record.columns[static_cast<std::size_t>(field)], what);
     };
     if (!seenData && fields.value(0) == QLatin1String("trial")) {
-      if (fields != kColumns)
-        return at(0, QStringLiteral("header must be \"%1\"").arg(kColumns.join(QLatin1Char(','))));
+      if (fields != kColumns && fields != kWithOffsets)
+        return at(0,
+                  QStringLiteral("header must be \"%1\" (optionally followed by \"%2\")")
+                      .arg(kColumns.join(QLatin1Char(',')), kOffsetColumns.join(QLatin1Char(','))));
       seenData = true;
+      width = fields.size();
       continue;
     }
     seenData = true;
-    if (fields.size() != kColumns.size())
+    if (!width && fields.size() == kWithOffsets.size()) width = fields.size();
+    const qsizetype expected = width.value_or(kColumns.size());
+    if (fields.size() != expected)
       return at(static_cast<int>(fields.size()) - 1,
                 QStringLiteral("expected %1 comma-separated fields, found %2")
-                    .arg(kColumns.size())
+                    .arg(expected)
                     .arg(fields.size()));
+    if (!width) width = expected;
     const std::optional<Trial> trial = parseTrialName(fields[0]);
     if (!trial)
       return at(0, QStringLiteral("unknown trial \"%1\" (expected neutral, flexion or inversion)")
@@ -94,6 +106,22 @@ std::variant<std::vector<LabelledPose>, QString> parsePosesCsv(const QByteArray&
     LabelledPose pose =
         makePose(*trial, {v[0], v[1], v[2]}, {v[3], v[4], v[5]}, {v[6], v[7], v[8]});
     pose.sourceLine = lineNo;
+    if (expected == kWithOffsets.size()) {
+      bool ok = false;
+      const int group = fields[10].isEmpty() ? -1 : fields[10].toInt(&ok);
+      if (!fields[10].isEmpty() && (!ok || group < -1))
+        return at(10, QStringLiteral("offset_group \"%1\" is not a group number (or -1 or empty "
+                                     "for none)")
+                          .arg(fields[10]));
+      if (group >= 0) {
+        const double scale = fields[11].toDouble(&ok);
+        if (!ok || !std::isfinite(scale))
+          return at(11,
+                    QStringLiteral("offset_scale \"%1\" is not a finite number").arg(fields[11]));
+        pose.offsetGroup = group;
+        pose.offsetScale = scale;
+      }
+    }
     const Eigen::Vector3d& A = pose.points.A;
     const Eigen::Vector3d& B = pose.points.B;
     const Eigen::Vector3d& C = pose.points.C;
@@ -132,12 +160,20 @@ std::variant<std::vector<LabelledPose>, QString> loadPosesCsv(const QString& pat
 }
 
 QByteArray posesToCsv(const std::vector<LabelledPose>& poses) {
-  QByteArray out = "trial,A_x,A_y,A_z,B_x,B_y,B_z,C_x,C_y,C_z\n";
+  const bool offsets = std::any_of(poses.begin(), poses.end(),
+                                   [](const LabelledPose& p) { return p.offsetGroup >= 0; });
+  QByteArray out = "trial,A_x,A_y,A_z,B_x,B_y,B_z,C_x,C_y,C_z";
+  out += offsets ? ",offset_group,offset_scale\n" : "\n";
   for (const LabelledPose& p : poses) {
     out += trialName(p.trial).toLatin1();
     for (const Eigen::Vector3d* v : {&p.points.A, &p.points.B, &p.points.C}) {
       for (int k = 0; k < 3; ++k) out += ',' + QByteArray::number((*v)[k], 'g', 17);
     }
+    if (offsets && p.offsetGroup >= 0)
+      out += ',' + QByteArray::number(p.offsetGroup) + ',' +
+             QByteArray::number(p.offsetScale, 'g', 17);
+    else if (offsets)
+      out += ",-1,0";
     out += '\n';
   }
   return out;

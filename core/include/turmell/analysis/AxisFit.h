@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "turmell/analysis/AnatomicalPrior.h"
@@ -249,6 +250,9 @@ struct FitResult {
   double rms_mm = 0.0;    // RMS 3D distance between observed and modelled vertices
   double sigma_mm = 0.0;  // noise σ per coordinate used for the confidences
   std::vector<Eigen::Vector2d> angles_deg;  // (θ1, θ2) of each input pose, in input order
+  // The offset fitted for each LabelledPose::offsetGroup of the input (a slipped base's
+  // translation, base frame, mm), by group, ascending; empty without such samples.
+  std::vector<std::pair<int, Eigen::Vector3d>> offsets_mm;
   SolverReport solver;
   FitDiagnostics diagnostics;
   // Set when FitOptions::prior asked for a MAP fit: every number above is then prior-informed

@@ -30,6 +30,12 @@ struct LabelledPose {
   // means isotropic noise of unknown σ (every coordinate weighted alike).
   std::optional<Eigen::Matrix<double, 9, 9>> sqrtInformation;
   int sourceLine = 0;  // line of the input file, 0 when not read from a file
+  // A sample re-expressed in the base frame of its trial's start after the base slipped on the
+  // shank (device/SlipReframe.h): the base gyro gives the slip's rotation, not its translation,
+  // so the vertices are known up to offsetScale · s, s one unknown 3-vector (base frame, mm) per
+  // offsetGroup that the PoE fit estimates with the axes. −1: a sample in the base frame as is.
+  int offsetGroup = -1;
+  double offsetScale = 0.0;
 };
 
 // A pose with PM set to the centroid of A, B, C.
@@ -39,7 +45,8 @@ LabelledPose makePose(Trial trial, const Eigen::Vector3d& A, const Eigen::Vector
 // Minimum number of samples a trial needs for a fit.
 int minimumSamples(Trial trial);
 
-// Parses CSV with columns trial,A_x,A_y,A_z,B_x,B_y,B_z,C_x,C_y,C_z (header line optional, blank
+// Parses CSV with columns trial,A_x,A_y,A_z,B_x,B_y,B_z,C_x,C_y,C_z and optionally
+// offset_group,offset_scale (LabelledPose; −1 or empty: none) (header line optional, blank
 // lines and lines starting with '#' ignored). Returns the poses or a one-line message naming
 // the line (malformed row, unknown trial, non-finite number) or the trial with too few samples.
 std::variant<std::vector<LabelledPose>, QString> parsePosesCsv(const QByteArray& csv);
@@ -47,7 +54,8 @@ std::variant<std::vector<LabelledPose>, QString> parsePosesCsv(const QByteArray&
 // Reads and parses a file; the message names the file when it cannot be read.
 std::variant<std::vector<LabelledPose>, QString> loadPosesCsv(const QString& path);
 
-// CSV text in the format parsePosesCsv reads, with a header line; numbers to full precision.
+// CSV text in the format parsePosesCsv reads, with a header line; numbers to full precision; the
+// offset columns only when a pose has an offset group.
 QByteArray posesToCsv(const std::vector<LabelledPose>& poses);
 
 // Counts per trial: {neutral, flexion, inversion}.
