@@ -1,7 +1,7 @@
 #include <QDateTime>
-#include <QTextStream>
-
 #include <QLoggingCategory>
+#include <QTextStream>
+#include <algorithm>
 
 #include "CliCommon.h"
 #include "Commands.h"
@@ -167,18 +167,35 @@ int runExport(const QStringList& arguments) {
   const auto trials = records.trialsOfSession(sessionId);
 
   if (parser.isSet(poses)) {
+    // Exactly the poses the session's analysis fits (session::sessionPoses), to full
+    // precision: 'turmell-cli fit' of this file reproduces the stored result. A trial whose base
+    // slipped has its poses turned back by the base gyro; they carry the fit's offset group and
+    // the slip's progress (analysis::LabelledPose), in two more columns.
+    QString readError;
+    const std::vector<analysis::LabelledPose> used =
+        session::sessionPoses(records, sessionId, &readError);
+    const bool offsets = std::any_of(used.begin(), used.end(), [](const analysis::LabelledPose& p) {
+      return p.offsetGroup >= 0;
+    });
     QString text = header(patient, *s, pseudonym);
     text += QStringLiteral(
-        "# poses: platform vertices A, B, C in mm, device base frame; trial = trial kind\n"
-        "trial,A_x,A_y,A_z,B_x,B_y,B_z,C_x,C_y,C_z\n");
-    // Exactly the poses the session's analysis fits (session::sessionPoses), to full
-    // precision: 'turmell-cli fit' of this file reproduces the stored result.
+        "# poses: platform vertices A, B, C in mm, device base frame; trial = trial kind\n");
+    if (offsets)
+      text += QStringLiteral(
+          "# offset_group, offset_scale: a slipped base's samples, turned back by the base gyro; "
+          "their vertices lack offset_scale times the slip's translation, which the fit "
+          "estimates per group (-1: a sample as measured)\n");
+    text += QStringLiteral("trial,A_x,A_y,A_z,B_x,B_y,B_z,C_x,C_y,C_z%1\n")
+                .arg(offsets ? QStringLiteral(",offset_group,offset_scale") : QString());
     int rows = 0;
-    QString readError;
-    for (const analysis::LabelledPose& p : session::sessionPoses(records, sessionId, &readError)) {
+    for (const analysis::LabelledPose& p : used) {
       text += analysis::trialName(p.trial);
       for (const Eigen::Vector3d* v : {&p.points.A, &p.points.B, &p.points.C})
         for (int i = 0; i < 3; ++i) text += QLatin1Char(',') + number((*v)[i]);
+      if (offsets)
+        text += QStringLiteral(",%1,%2")
+                    .arg(p.offsetGroup)
+                    .arg(p.offsetGroup >= 0 ? number(p.offsetScale) : QStringLiteral("0"));
       text += QLatin1Char('\n');
       ++rows;
     }

@@ -20,6 +20,7 @@
 #include "turmell/acquisition/SimulatedDevice.h"
 #include "turmell/device/Conditioning.h"
 #include "turmell/device/ImuCrossCheck.h"
+#include "turmell/device/SlipReframe.h"
 #include "turmell/device/WireRepair.h"
 
 namespace turmell::acquisition {
@@ -31,6 +32,7 @@ struct Trial {
   device::DeviceProfile profile;
   std::vector<device::CrossCheckSample> samples;
   std::vector<Eigen::Isometry3d> truth;  // the platform's true pose per sample (base frame)
+  std::vector<Eigen::Isometry3d> slip;   // the slipped base's true pose per sample (base frame)
   device::ImuCrossCheck check;
 };
 
@@ -57,8 +59,11 @@ Trial runTrial(InjectedFault fault, int sensor, TrialKind kind, std::uint64_t se
   Trial t;
   t.profile = o.profile;
   t.samples = crossCheckSamples(out.samples);
-  for (const TruthSample& s : r.truth)
-    if (s.sent) t.truth.push_back(truthDevice.T_base_platform(s.angles));
+  for (const TruthSample& s : r.truth) {
+    if (!s.sent) continue;
+    t.truth.push_back(truthDevice.T_base_platform(s.angles));
+    t.slip.push_back(truthDevice.T_base_slippedBase(s.time_s));
+  }
   device::CrossCheckOptions co;
   co.wireNoise_mm = o.wireNoise_mm;
   co.ewmaAlpha = o.alpha_q8 / 256.0;
@@ -188,6 +193,76 @@ TEST(WireRepair, ResolvedPosesOfANamedWireStayNearTheCleanTrials) {
   }
   // The wires whose six others fix the pose (docs/device.md): l1M1, l3M1, l1M3, l2M3.
   EXPECT_GE(repairedWires, 6);
+}
+
+// A base slip re-expressed (device::reframeBaseSlip) on flexion and inversion trials through the
+// real data path: the base gyro's rotation matches the simulator's slip sample by sample, the
+// slip's progress matches its ramp, and the stored vertices turned back by it and shifted by
+// progress × the slip's true translation land where the clean trial's do. What the fit must
+// still estimate is that one translation (analysis::LabelledPose::offsetGroup).
+TEST(SlipReframe, TheBaseGyroTurnsASlippedTrialBackIntoItsStartingFrame) {
+  const FaultInjection defaults;
+  const Eigen::Vector3d axis = defaults.slipAxis_base.normalized();
+  for (const TrialKind kind : {TrialKind::Flexion, TrialKind::Inversion}) {
+    SCOPED_TRACE(trialKindName(kind));
+    const std::uint64_t seed = kind == TrialKind::Flexion ? 7101 : 7102;
+    const Trial clean = runTrial(InjectedFault::None, 0, kind, seed);
+    const Trial f = runTrial(InjectedFault::BaseSlip, 0, kind, seed);
+    ASSERT_TRUE(f.check.available) << f.check.reason.toStdString();
+    ASSERT_EQ(f.slip.size(), f.samples.size());
+    const device::SlipReframe r = device::reframeBaseSlip(f.check);
+    ASSERT_TRUE(r.applied) << r.reason.toStdString();
+    EXPECT_NEAR(r.rotation_deg, defaults.slipRotation_deg, 0.1);
+    EXPECT_LT(std::acos(std::min(1.0, r.axis_base.dot(axis))) * 180.0 / M_PI, 2.0);
+    EXPECT_LT(r.axisWander_deg, 5.0);
+    EXPECT_GT(r.reframed, static_cast<int>(f.samples.size()) - 20);
+
+    double worstRotation_deg = 0.0, worstProgress = 0.0;
+    Error reframed, stored, cleanError;
+    for (std::size_t i = 0; i < f.samples.size(); ++i) {
+      const Eigen::Isometry3d& S = f.slip[i];
+      worstRotation_deg = std::max(
+          worstRotation_deg,
+          Eigen::AngleAxisd(r.R_start_base[i] * S.linear().transpose()).angle() * 180.0 / M_PI);
+      const double ramp =
+          Eigen::AngleAxisd(S.linear()).angle() * 180.0 / M_PI / defaults.slipRotation_deg;
+      worstProgress = std::max(worstProgress, std::abs(r.progress[i] - ramp));
+      if (!f.samples[i].poseOk || r.leftOut[i]) continue;
+      const kinematics::PlatformPoints v = f.profile.verticesAt(f.samples[i].T_base_platform);
+      const kinematics::PlatformPoints w = f.profile.verticesAt(f.truth[i]);
+      const Eigen::Vector3d shift = r.progress[i] * defaults.slipShift_base;
+      const Eigen::Matrix3d& R = r.R_start_base[i];
+      reframed.sum2 += (R * v.A + shift - w.A).squaredNorm() +
+                       (R * v.B + shift - w.B).squaredNorm() +
+                       (R * v.C + shift - w.C).squaredNorm();
+      ++reframed.used;
+      stored.sum2 +=
+          (v.A - w.A).squaredNorm() + (v.B - w.B).squaredNorm() + (v.C - w.C).squaredNorm();
+      ++stored.used;
+    }
+    std::vector<Eigen::Isometry3d> cleanPoses;
+    for (const auto& s : clean.samples) cleanPoses.push_back(s.T_base_platform);
+    cleanError = usedPoseError(
+        clean, std::vector<device::SampleUse>(clean.samples.size(), device::SampleUse::Used),
+        cleanPoses);
+    std::printf(
+        "%s: slip %.2f deg, wander %.1f deg, worst rotation error %.3f deg, worst "
+        "progress error %.3f; vertex RMS turned back %.3f mm, as stored %.3f mm, clean "
+        "%.3f mm\n",
+        trialKindName(kind), r.rotation_deg, r.axisWander_deg, worstRotation_deg, worstProgress,
+        reframed.rms(), stored.rms(), cleanError.rms());
+    EXPECT_LT(worstRotation_deg, 0.1);
+    EXPECT_LT(worstProgress, 0.05);
+    EXPECT_LT(reframed.rms(), 1.3 * cleanError.rms());
+    EXPECT_GT(stored.rms(), 3.0 * cleanError.rms());
+  }
+  // Nothing to re-express in a clean trial, nor in a wire fault's.
+  const Trial clean = runTrial(InjectedFault::None, 0, TrialKind::Flexion, 7103);
+  EXPECT_FALSE(device::reframeBaseSlip(clean.check).applied);
+  EXPECT_EQ(device::reframeBaseSlip(clean.check).reason.toStdString(), "no base slip");
+  const Trial snag = runTrial(InjectedFault::Snag, 5, TrialKind::Flexion, 7103);
+  ASSERT_FALSE(snag.check.faults.empty());
+  EXPECT_FALSE(device::reframeBaseSlip(snag.check).applied);
 }
 
 }  // namespace

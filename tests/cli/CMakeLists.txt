@@ -20,7 +20,7 @@ add_dependencies(account_cli_tests turmell-cli)
 target_include_directories(storage_cli_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 
 # demo, and export --poses -> fit reproducing the stored result.
-turmell_add_test(session_cli_tests SOURCES CliRunner.h DemoCommandTest.cpp LIBS Turmell::core
+turmell_add_test(session_cli_tests SOURCES CliRunner.h DemoCommandTest.cpp LIBS Turmell::report
   TIMEOUT 600)
 add_dependencies(session_cli_tests turmell-cli)
 

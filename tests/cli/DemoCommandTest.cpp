@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -11,6 +12,7 @@
 #include <map>
 
 #include "CliRunner.h"
+#include "turmell/report/ReportData.h"
 #include "turmell/storage/ClinicalRecords.h"
 #include "turmell/storage/Database.h"
 
@@ -241,6 +243,59 @@ TEST(DemoCli, AnInjectedSnagIsNamedWarnedAboutAndLeftOutOfTheReproducibleFit) {
   const CliResult bad = runCli({"demo", "--database", db, "--fault", "slack"});
   EXPECT_EQ(bad.exitCode, 2);
   EXPECT_TRUE(bad.errLine().contains("--fault-sensor")) << bad.errLine().toStdString();
+}
+
+// A base that slips during the first flexion trial: the trial is not left out but turned back
+// into its starting frame by the base gyro, the warning says so, the fit estimates the slip's
+// translation, and the exported poses (with their offset columns) refit to the stored result.
+TEST(DemoCli, AnInjectedBaseSlipIsTurnedBackAndTheExportStillReproducesTheFit) {
+  QTemporaryDir dir;
+  const QString db = dir.filePath("d.sqlite");
+  const CliResult r = runCli({"demo", "--database", db, "--fault", "base_slip", "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.errLine().toStdString();
+  int slipped = 0;
+  for (const QJsonValue& v : r.json().value("fit_imu_check").toArray()) {
+    const QJsonObject c = v.toObject();
+    EXPECT_EQ(c.value("excluded_samples").toInt(), 0);
+    if (c.value("faults").toArray().isEmpty()) {
+      EXPECT_EQ(c.value("reframed_samples").toInt(), 0);
+      continue;
+    }
+    ++slipped;
+    EXPECT_EQ(c.value("faults").toArray()[0].toObject().value("kind").toString(), "base_slip");
+    EXPECT_GT(c.value("reframed_samples").toInt(), 1500);
+    EXPECT_NEAR(c.value("slip_rotation_deg").toDouble(), 3.0, 0.15);
+  }
+  EXPECT_EQ(slipped, 1);
+  const QString warning = r.errLine();
+  EXPECT_TRUE(warning.contains("base_slip")) << warning.toStdString();
+  EXPECT_TRUE(warning.contains("turned back by the base")) << warning.toStdString();
+  EXPECT_FALSE(warning.contains("left out")) << warning.toStdString();
+  const qint64 session = r.json().value("session").toInteger();
+  expectExportFitEqualsStoredResult(db, session, r.json().value("result").toInteger(), dir.path());
+  QFile poses(dir.filePath(QStringLiteral("session-%1.csv").arg(session)));
+  ASSERT_TRUE(poses.open(QIODevice::ReadOnly));
+  EXPECT_TRUE(poses.readAll().contains("C_z,offset_group,offset_scale\n"));
+
+  // The report compares the model with the poses as the fit saw them: the slipped trial's model
+  // residual is a clean trial's (about 0.5 mm), not the 3.9 mm of its stored, slipped poses.
+  auto db2 = Database::open(DatabaseConfig::sqlite(db));
+  ASSERT_TRUE(db2);
+  ClinicalRecords records(*db2);
+  QString error;
+  const auto data = turmell::report::loadReportData(records, session, &error);
+  ASSERT_TRUE(data) << error.toStdString();
+  int checked = 0;
+  for (const turmell::report::TrialReport& t : data->trials) {
+    ASSERT_TRUE(t.modelResidual_mm) << t.trial.id;
+    EXPECT_LT(*t.modelResidual_mm, 0.8) << "trial " << t.trial.id;
+    if (t.imuCheck && !t.imuCheck->faults.empty()) {
+      ++checked;
+      ASSERT_TRUE(t.imuCheck->slipOffset_mm) << "the stored result keeps the fitted shift";
+      EXPECT_LT((*t.imuCheck->slipOffset_mm - Eigen::Vector3d(0.0, 2.0, -2.0)).norm(), 0.5);
+    }
+  }
+  EXPECT_EQ(checked, 1);
 }
 
 TEST(DemoCli, BadArgumentsAreNamed) {

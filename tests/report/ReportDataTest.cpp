@@ -214,6 +214,33 @@ TEST(ReportDocument, ShowsTheImuCheckTheResultRecordedPerTrialAndUnderTheAxes) {
                      "without the faulty wire, 10 samples left out of the fit.")))
       << repairedText.toStdString();
 
+  // A faulted trial whose samples look fine is never rated "acceptable" beside its fault.
+  EXPECT_TRUE(repairedText.contains(QStringLiteral("IMU fault (see the IMU check)")))
+      << repairedText.toStdString();
+
+  // A base slip turned back by the base gyro: nothing left out, and the cell and line say so.
+  session::StoredFault slip;
+  slip.fault.kind = device::ImuFaultKind::BaseSlip;
+  slip.first_s = 2.1;
+  slip.last_s = 8.0;
+  data->trials[1].imuCheck->faults = {slip};
+  data->trials[1].imuCheck->repairedSamples = 0;
+  data->trials[1].imuCheck->repairedWithout.clear();
+  data->trials[1].imuCheck->excludedSamples = 0;
+  data->trials[1].imuCheck->reframedSamples = 1600;
+  data->trials[1].imuCheck->slipRotation_deg = 2.98;
+  std::unique_ptr<QTextDocument> slipped(makeDocument(buildReport(*data, {})));
+  const QString slippedText = slipped->toPlainText();
+  EXPECT_TRUE(slippedText.contains(
+      QStringLiteral("1600 samples turned back by the base's 3.0° (its shift fitted)")))
+      << slippedText.toStdString();
+  EXPECT_FALSE(slippedText.contains(QStringLiteral("0 samples left out;")))
+      << slippedText.toStdString();
+  EXPECT_TRUE(slippedText.contains(QStringLiteral(
+      "(2.1–8.0 s); 1600 samples turned back into the base's frame before it slipped (the "
+      "slip's shift fitted with the axes), 0 samples left out of the fit.")))
+      << slippedText.toStdString();
+
   // A result stored before the check says so.
   data->imuCheckRecorded = false;
   for (TrialReport& t : data->trials) t.imuCheck.reset();

@@ -206,13 +206,11 @@ double rms(const std::vector<double>& v) {
 // The Done-when target: a session with a flagged fault, after exclusion, has axis direction
 // errors within 1.5× of the clean session's. One seed's clean error is a random draw that can
 // come out near zero (0.02° for TC at seed 12 against 0.41° at seed 11), so the ratio is taken
-// on the RMS error over the seeds. Measured over 6 seeds (docs/device.md, "Repairing a named
-// wire fault"): a named slack or snag is re-solved from the six other wires and keeps its
-// movement, TC 0.75× / 0.97× and ST 0.91× / 0.99× the clean error; a base slip is still left
-// out from the slip on (it cannot be repaired: nothing measures the base's shift), so its
-// flexion trial keeps only its rests and TC stays at 1.97× (ST 1.01×). So this asserts the
-// target for the wire faults on both axes and, for the slip, ST within 1.5×, TC within 2.5× and
-// at least three times smaller than with the stored poses (15.7× the clean error).
+// on the RMS error over the seeds. Measured over 6 seeds (docs/device.md, "Re-expressing a
+// slipped base"): a named slack or snag is re-solved from the six other wires and a base slip
+// is turned back by the base gyro's rotation with its translation fitted, so each keeps its
+// movement; this asserts the target for all three on both axes, and that what the check does
+// is needed (the stored poses' TC error is more than twice the target's for slack and slip).
 TEST(ImuExclusion, AxisErrorAfterExcludingAFlaggedFaultStaysNearTheCleanSessions) {
   const int seeds = test::studySize(kSeedsVariable, 2);
   const struct {
@@ -242,6 +240,14 @@ TEST(ImuExclusion, AxisErrorAfterExcludingAFlaggedFaultStaysNearTheCleanSessions
       ASSERT_NE(flagged, nullptr) << "the fault is flagged";
       if (f.kind != acquisition::InjectedFault::BaseSlip) {
         EXPECT_GT(flagged->repairedSamples, 700) << "re-solved without the wire";
+      } else {
+        EXPECT_GT(flagged->reframedSamples, 1500) << "turned back by the base gyro";
+        EXPECT_EQ(flagged->excludedSamples, 0);
+        EXPECT_NEAR(flagged->slipRotation_deg, 3.0, 0.15);
+        ASSERT_EQ(s.demo.fit.offsets_mm.size(), 1u) << "one slip translation fitted";
+        // The simulator's slip shifts the base by (0, 2, −2) mm (FaultInjection).
+        EXPECT_LT((s.demo.fit.offsets_mm.front().second - Eigen::Vector3d(0.0, 2.0, -2.0)).norm(),
+                  0.5);
       }
       const AxisErrors e = axisErrors(s.demo.fit);
       const AnalysisOutcome whole =
@@ -253,28 +259,30 @@ TEST(ImuExclusion, AxisErrorAfterExcludingAFlaggedFaultStaysNearTheCleanSessions
       wholeTc[k].push_back(w.tc);
       wholeSt[k].push_back(w.st);
       std::printf(
-          "seed %llu %-9s: %4d re-solved, %4d of %4d left out, TC %.3f ST %.3f deg; as stored "
-          "TC %.3f ST %.3f deg\n",
+          "seed %llu %-9s: %4d re-solved, %4d turned back, %4d of %4d left out, TC %.3f ST %.3f "
+          "deg; as stored TC %.3f ST %.3f deg\n",
           static_cast<unsigned long long>(seed), acquisition::injectedFaultName(f.kind),
-          flagged->repairedSamples, flagged->excludedSamples, flagged->okPoses, e.tc, e.st, w.tc,
-          w.st);
+          flagged->repairedSamples, flagged->reframedSamples, flagged->excludedSamples,
+          flagged->okPoses, e.tc, e.st, w.tc, w.st);
+      if (!s.demo.fit.offsets_mm.empty()) {
+        const Eigen::Vector3d o = s.demo.fit.offsets_mm.front().second;
+        std::printf("    slip translation fitted (%.2f, %.2f, %.2f) mm\n", o.x(), o.y(), o.z());
+      }
     }
   }
   std::printf("RMS over %d seeds: clean TC %.3f ST %.3f deg\n", seeds, rms(cleanTc), rms(cleanSt));
   for (std::size_t k = 0; k < std::size(faults); ++k) {
     std::printf(
-        "  %-9s repaired or left out: TC %.3f (%.2fx) ST %.3f (%.2fx); as stored TC %.3f (%.2fx) "
+        "  %-9s as the check uses it: TC %.3f (%.2fx) ST %.3f (%.2fx); as stored TC %.3f (%.2fx) "
         "ST %.3f (%.2fx)\n",
         acquisition::injectedFaultName(faults[k].kind), rms(tc[k]), rms(tc[k]) / rms(cleanTc),
         rms(st[k]), rms(st[k]) / rms(cleanSt), rms(wholeTc[k]), rms(wholeTc[k]) / rms(cleanTc),
         rms(wholeSt[k]), rms(wholeSt[k]) / rms(cleanSt));
     const char* name = acquisition::injectedFaultName(faults[k].kind);
     EXPECT_LE(rms(st[k]), 1.5 * rms(cleanSt)) << name;
-    if (faults[k].kind == acquisition::InjectedFault::BaseSlip) {
-      EXPECT_LE(rms(tc[k]), 2.5 * rms(cleanTc)) << name;
-      EXPECT_LE(3.0 * rms(tc[k]), rms(wholeTc[k])) << name;
-    } else {
-      EXPECT_LE(rms(tc[k]), 1.5 * rms(cleanTc)) << name;
+    EXPECT_LE(rms(tc[k]), 1.5 * rms(cleanTc)) << name;
+    if (faults[k].kind != acquisition::InjectedFault::Snag) {
+      EXPECT_GE(rms(wholeTc[k]), 3.0 * rms(cleanTc)) << name;
     }
   }
 }

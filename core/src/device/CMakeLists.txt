@@ -10,6 +10,7 @@ target_sources(turmell_core PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/device/ImuOrientation.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/device/ImuCrossCheck.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/device/WireRepair.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/device/SlipReframe.h
   DeviceLog.h
   DeviceLog.cpp
   DeviceProfile.cpp
@@ -22,7 +23,8 @@ target_sources(turmell_core PRIVATE
   ProfileLookup.cpp
   ImuOrientation.cpp
   ImuCrossCheck.cpp
-  WireRepair.cpp)
+  WireRepair.cpp
+  SlipReframe.cpp)
 
 # The prototype's profile travels inside the library (:/devices/prototype.json), so that the app
 # and the CLI work without any file.

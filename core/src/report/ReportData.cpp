@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "ReportLog.h"
 #include "turmell/Version.h"
@@ -49,15 +50,25 @@ std::optional<storage::Result> newest(const std::vector<storage::Result>& result
   return best;
 }
 
-// θ of every ok pose, warm-started from the previous pose of the trial.
-void solveAngles(const analysis::TwoAxisModel& model, TrialReport& t) {
+// θ of every ok pose, warm-started from the previous pose of the trial. `fitted` (when given:
+// a trial whose IMU check changed what the fit used) maps a pose's device sequence to its
+// vertices as the fit saw them; a pose it lacks was left out of the fit and gets no θ.
+void solveAngles(const analysis::TwoAxisModel& model, TrialReport& t,
+                 const std::map<qint64, kinematics::PlatformPoints>* fitted = nullptr) {
   t.theta_deg.assign(t.poses.size(), Eigen::Vector2d(kNaN, kNaN));
   Eigen::Vector2d start(0.0, 0.0);
   double sum2 = 0.0;
   int n = 0;
   for (std::size_t i = 0; i < t.poses.size(); ++i) {
     if (!usable(t.poses[i])) continue;
-    const auto ik = analysis::inverseKinematics(model, pointsOf(t.poses[i]), start);
+    kinematics::PlatformPoints points = pointsOf(t.poses[i]);
+    if (fitted) {
+      const auto it =
+          t.poses[i].deviceSequence ? fitted->find(*t.poses[i].deviceSequence) : fitted->end();
+      if (it == fitted->end()) continue;
+      points = it->second;
+    }
+    const auto ik = analysis::inverseKinematics(model, points, start);
     if (!ik) continue;
     t.theta_deg[i] = Eigen::Vector2d(ik->theta1_deg, ik->theta2_deg);
     start = t.theta_deg[i];
@@ -210,7 +221,23 @@ std::optional<ReportData> loadReportData(storage::ClinicalRecords& records, qint
     model.st.direction = d.result->st.direction.normalized();
     model.neutral = *neutralMean;
     d.model = model;
-    for (TrialReport& t : d.trials) solveAngles(model, t);
+    for (TrialReport& t : d.trials) {
+      // A trial the fit used otherwise than stored (a wire re-solved, a slip turned back, samples
+      // left out): its angles and model residual from the poses as the fit saw them.
+      const bool changed =
+          t.usedInFit && t.imuCheck && t.imuCheck->checked && !t.imuCheck->faults.empty();
+      if (!changed) {
+        solveAngles(model, t);
+        continue;
+      }
+      session::TrialImuSummary used;
+      std::vector<storage::PoseRecord> poses = session::usedTrialPoses(records, t.trial.id, &used);
+      used.slipOffset_mm = t.imuCheck->slipOffset_mm;
+      std::map<qint64, kinematics::PlatformPoints> fitted;
+      for (const storage::PoseRecord& p : session::fittedTrialPoses(std::move(poses), used))
+        if (p.deviceSequence) fitted[*p.deviceSequence] = pointsOf(p);
+      solveAngles(model, t, &fitted);
+    }
   } else {
     for (TrialReport& t : d.trials) t.theta_deg.assign(t.poses.size(), Eigen::Vector2d(kNaN, kNaN));
   }

@@ -242,7 +242,14 @@ QString imuCheckCell(const ReportText& t, const TrialReport& tr) {
                                                        "%2 samples"))
                                        .arg(c.repairedWithout)
                                        .arg(c.repairedSamples);
-  if (c.repairedSamples == 0 || c.excludedSamples > 0)
+  if (c.reframedSamples > 0)
+    what += QStringLiteral("; ") +
+            t(QT_TRANSLATE_NOOP("Report",
+                                "%1 samples turned back by the base's %2° (its shift "
+                                "fitted)"))
+                .arg(c.reframedSamples)
+                .arg(t.number(c.slipRotation_deg, 1));
+  if ((c.repairedSamples == 0 && c.reframedSamples == 0) || c.excludedSamples > 0)
     what += QStringLiteral("; ") +
             t(QT_TRANSLATE_NOOP("Report", "%1 samples left out")).arg(c.excludedSamples);
   return QStringLiteral("<span style=\"color: %1;\">%2</span>").arg(QLatin1String(kAlert), what);
@@ -258,12 +265,14 @@ QString imuCheckLine(const ReportText& t, const ReportData& d) {
   QStringList unchecked;
   int excluded = 0;
   int repaired = 0;
+  int reframed = 0;
   int n = 0;
   for (const TrialReport& tr : d.trials) {
     ++n;
     if (!tr.imuCheck) continue;
     excluded += tr.imuCheck->excludedSamples;
     repaired += tr.imuCheck->repairedSamples;
+    reframed += tr.imuCheck->reframedSamples;
     if (!tr.imuCheck->checked) unchecked << QString::number(n);
     if (!tr.imuCheck->faults.empty())
       faulted << t(QT_TRANSLATE_NOOP("Report", "trial %1, %2"))
@@ -273,17 +282,20 @@ QString imuCheckLine(const ReportText& t, const ReportData& d) {
   QString line;
   if (faulted.isEmpty())
     line = t(QT_TRANSLATE_NOOP("Report", "IMU check: no fault found, no sample left out."));
-  else if (repaired == 0)
-    line = t(QT_TRANSLATE_NOOP("Report", "IMU check: %1; %2 samples left out of the fit."))
-               .arg(faulted.join(QStringLiteral("; ")))
-               .arg(excluded);
-  else
-    line = t(QT_TRANSLATE_NOOP("Report",
-                               "IMU check: %1; %2 samples re-solved without the faulty wire, %3 "
-                               "samples left out of the fit."))
-               .arg(faulted.join(QStringLiteral("; ")))
-               .arg(repaired)
-               .arg(excluded);
+  else {
+    QStringList parts;
+    if (repaired > 0)
+      parts << t(QT_TRANSLATE_NOOP("Report", "%1 samples re-solved without the faulty wire"))
+                   .arg(repaired);
+    if (reframed > 0)
+      parts << t(QT_TRANSLATE_NOOP("Report",
+                                   "%1 samples turned back into the base's frame before it "
+                                   "slipped (the slip's shift fitted with the axes)"))
+                   .arg(reframed);
+    parts << t(QT_TRANSLATE_NOOP("Report", "%1 samples left out of the fit")).arg(excluded);
+    line = t(QT_TRANSLATE_NOOP("Report", "IMU check: %1; %2."))
+               .arg(faulted.join(QStringLiteral("; ")), parts.join(QStringLiteral(", ")));
+  }
   if (!unchecked.isEmpty())
     line += QLatin1Char(' ') +
             t(QT_TRANSLATE_NOOP("Report", "Not checked by the IMUs and used whole: trials %1."))
@@ -319,6 +331,11 @@ QString trialsSection(const ReportText& t, const ReportData& d) {
                       .arg(kindName(t, tr.trial.kind), esc(tr.trial.exclusionReason));
     } else if (!tr.usedInFit) {
       verdict = t(QT_TRANSLATE_NOOP("Report", "not analysed"));
+    } else if (q.acceptable && tr.imuCheck && !tr.imuCheck->faults.empty()) {
+      // Never "acceptable" beside a fault the IMUs found: the IMU check says what was done.
+      verdict = QStringLiteral("<span style=\"color: %1;\">%2</span>")
+                    .arg(QLatin1String(kAlert),
+                         t(QT_TRANSLATE_NOOP("Report", "IMU fault (see the IMU check)")));
     }
     h += row(
         {QString::number(n), kindName(t, tr.trial.kind), status, QString::number(tr.storedSamples),
@@ -344,8 +361,11 @@ QString trialsSection(const ReportText& t, const ReportData& d) {
                    "exclude enter the analysis.")),
                QLatin1String(kLabel));
   h += note(t(QT_TRANSLATE_NOOP("Report",
-                                "IMU check: the two IMUs against the wires, per trial; the samples "
-                                "of a named fault are left out of the fit.")));
+                                "IMU check: the two IMUs against the wires, per trial. A faulty "
+                                "wire's samples are re-solved from the six other wires, a slipped "
+                                "base's turned back by the base's own rotation; what neither "
+                                "mends is left out of the fit. Model residual: of the poses as "
+                                "the fit used them.")));
   return h;
 }
 

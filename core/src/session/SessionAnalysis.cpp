@@ -113,14 +113,21 @@ SessionInput readSessionInput(storage::ClinicalRecords& records, qint64 sessionI
     in.trialIds.push_back(t.id);
     const analysis::Trial kind = analysisTrial(t.kind);
     TrialImuSummary summary;
-    for (const storage::PoseRecord& p : usedTrialPoses(records, t.id, &summary, imu))
+    const std::vector<storage::PoseRecord> used = usedTrialPoses(records, t.id, &summary, imu);
+    // A re-expressed slip: one offset group per trial, numbered by the trial's place.
+    const int group = static_cast<int>(in.trialIds.size()) - 1;
+    for (std::size_t k = 0; k < used.size(); ++k) {
+      const storage::PoseRecord& p = used[k];
       in.poses.push_back(analysis::makePose(kind, p.A_mm, p.B_mm, p.C_mm));
+      if (k < summary.slipProgress.size() && summary.slipProgress[k] >= -0.5) {
+        in.poses.back().offsetGroup = group;
+        in.poses.back().offsetScale = summary.slipProgress[k];
+      }
+    }
     if (!summary.checked)
       qCInfo(lcSession) << "trial" << t.id << "used whole, no IMU check:" << summary.reason;
     else if (!summary.faults.empty())
-      qCInfo(lcSession) << "trial" << t.id << describeFaults(summary.faults) << ":"
-                        << summary.excludedSamples << "samples left out," << summary.repairedSamples
-                        << "re-solved without wire" << summary.repairedWithout;
+      qCInfo(lcSession) << "trial" << t.id << describeImuCheck(summary);
     in.imuChecks.push_back(std::move(summary));
   }
   qCDebug(lcSession) << "session" << sessionId << ":" << in.trialIds.size() << "accepted trials,"
@@ -158,9 +165,37 @@ std::vector<storage::PoseRecord> usedTrialPoses(storage::ClinicalRecords& record
       ++s.repairedSamples;
     }
     if (s.repairedSamples > 0) s.repairedWithout = check.repairedWithoutId;
+    s.reframeRefused = check.reframeRefused;
+    if (!check.reframedPoses.empty()) {
+      s.slipRotation_deg = check.slipRotation_deg;
+      s.slipProgress.assign(poses.size(), -1.0);
+      for (std::size_t k = 0; k < poses.size(); ++k) {
+        storage::PoseRecord& p = poses[k];
+        const StoredTrialCheck::ReframedPose* r = check.reframeOf(p);
+        if (!r) continue;
+        p.A_mm = r->A_mm;
+        p.B_mm = r->B_mm;
+        p.C_mm = r->C_mm;
+        s.slipProgress[k] = r->progress;
+        ++s.reframedSamples;
+      }
+    }
   }
   if (summary) *summary = std::move(s);
   return poses;
+}
+
+std::vector<storage::PoseRecord> fittedTrialPoses(std::vector<storage::PoseRecord> used,
+                                                  const TrialImuSummary& summary) {
+  if (!summary.slipOffset_mm || summary.slipProgress.size() != used.size()) return used;
+  for (std::size_t k = 0; k < used.size(); ++k) {
+    if (summary.slipProgress[k] < -0.5) continue;
+    const Eigen::Vector3d shift = summary.slipProgress[k] * *summary.slipOffset_mm;
+    used[k].A_mm += shift;
+    used[k].B_mm += shift;
+    used[k].C_mm += shift;
+  }
+  return used;
 }
 
 QString describeImuCheck(const TrialImuSummary& c) {
@@ -171,7 +206,13 @@ QString describeImuCheck(const TrialImuSummary& c) {
     line += QStringLiteral("; re-solved without wire %1 for %2 samples")
                 .arg(c.repairedWithout)
                 .arg(c.repairedSamples);
-  if (c.repairedSamples == 0 || c.excludedSamples > 0)
+  if (c.reframedSamples > 0)
+    line += QStringLiteral("; %1 samples turned back by the base's %2° (its shift fitted)")
+                .arg(c.reframedSamples)
+                .arg(c.slipRotation_deg, 0, 'f', 1);
+  if (!c.reframeRefused.isEmpty())
+    line += QStringLiteral("; the slip is not re-expressed: %1").arg(c.reframeRefused);
+  if ((c.repairedSamples == 0 && c.reframedSamples == 0) || c.excludedSamples > 0)
     line += QStringLiteral("; %1 of %2 samples left out of the fit")
                 .arg(c.excludedSamples)
                 .arg(c.okPoses);
@@ -185,6 +226,7 @@ QJsonObject imuCheckToJson(const std::vector<TrialImuSummary>& checks) {
   QJsonArray trials;
   int excluded = 0;
   int repaired = 0;
+  int reframed = 0;
   int unchecked = 0;
   for (const TrialImuSummary& c : checks) {
     QJsonArray faults;
@@ -203,16 +245,24 @@ QJsonObject imuCheckToJson(const std::vector<TrialImuSummary>& checks) {
                   {QStringLiteral("repaired_without"), c.repairedWithout.isEmpty()
                                                            ? QJsonValue(QJsonValue::Null)
                                                            : QJsonValue(c.repairedWithout)},
-                  {QStringLiteral("repair_refused"), c.repairRefused}};
+                  {QStringLiteral("repair_refused"), c.repairRefused},
+                  {QStringLiteral("reframed_samples"), c.reframedSamples},
+                  {QStringLiteral("slip_rotation_deg"), c.slipRotation_deg}};
+    if (c.slipOffset_mm)
+      t.insert(QStringLiteral("slip_offset_mm"),
+               QJsonArray{c.slipOffset_mm->x(), c.slipOffset_mm->y(), c.slipOffset_mm->z()});
+    if (!c.reframeRefused.isEmpty()) t.insert(QStringLiteral("reframe_refused"), c.reframeRefused);
     if (!c.checked) t.insert(QStringLiteral("reason"), c.reason);
     trials.append(t);
     excluded += c.excludedSamples;
     repaired += c.repairedSamples;
+    reframed += c.reframedSamples;
     unchecked += c.checked ? 0 : 1;
   }
   return {{QStringLiteral("trials"), trials},
           {QStringLiteral("excluded_samples"), excluded},
           {QStringLiteral("repaired_samples"), repaired},
+          {QStringLiteral("reframed_samples"), reframed},
           {QStringLiteral("unchecked_trials"), unchecked}};
 }
 
@@ -230,6 +280,11 @@ std::vector<TrialImuSummary> imuCheckFromJson(const QJsonObject& imuCheck) {
     s.repairedSamples = t.value(QLatin1String("repaired_samples")).toInt();
     s.repairedWithout = t.value(QLatin1String("repaired_without")).toString();
     s.repairRefused = t.value(QLatin1String("repair_refused")).toInt();
+    s.reframedSamples = t.value(QLatin1String("reframed_samples")).toInt();
+    s.slipRotation_deg = t.value(QLatin1String("slip_rotation_deg")).toDouble();
+    s.reframeRefused = t.value(QLatin1String("reframe_refused")).toString();
+    if (const QJsonArray o = t.value(QLatin1String("slip_offset_mm")).toArray(); o.size() == 3)
+      s.slipOffset_mm = Eigen::Vector3d(o[0].toDouble(), o[1].toDouble(), o[2].toDouble());
     for (const QJsonValue& fv : t.value(QLatin1String("faults")).toArray()) {
       const QJsonObject f = fv.toObject();
       const auto kind = faultKindFromWord(f.value(QLatin1String("kind")).toString());
@@ -414,10 +469,16 @@ storage::Result makeResult(const SessionInput& input, const analysis::FitResult&
   r.softwareVersion = QLatin1String(kVersion);
   QJsonArray trials;
   for (qint64 id : input.trialIds) trials.append(static_cast<double>(id));
+  // A re-expressed slip's fitted translation goes with its trial's check (offset group = the
+  // trial's place, readSessionInput).
+  std::vector<TrialImuSummary> checks = input.imuChecks;
+  for (const auto& [group, offset] : fit.offsets_mm)
+    if (group >= 0 && group < static_cast<int>(checks.size()))
+      checks[static_cast<std::size_t>(group)].slipOffset_mm = offset;
   const QJsonObject parameters{{QStringLiteral("fit"), fitOptionsToJson(options)},
                                {QStringLiteral("trials"), trials},
                                {QStringLiteral("poses"), static_cast<int>(input.poses.size())},
-                               {QStringLiteral("imu_check"), imuCheckToJson(input.imuChecks)}};
+                               {QStringLiteral("imu_check"), imuCheckToJson(checks)}};
   r.parameters = QString::fromUtf8(QJsonDocument(parameters).toJson(QJsonDocument::Compact));
   r.frame = QStringLiteral("base");
   r.tc = axisResult(fit.tc);

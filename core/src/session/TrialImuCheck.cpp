@@ -12,6 +12,7 @@
 
 #include "turmell/acquisition/SimulatedDevice.h"
 #include "turmell/device/PoseEstimator.h"
+#include "turmell/device/SlipReframe.h"
 #include "turmell/device/WireRepair.h"
 #include "turmell/protocol/Decoder.h"
 #include "turmell/session/DeviceCalibration.h"
@@ -44,13 +45,28 @@ bool StoredTrialCheck::excludes(const storage::PoseRecord& pose) const {
                                                    excludedSequences.end(), *pose.deviceSequence);
 }
 
+namespace {
+
+// The entry of `sorted` (ascending by deviceSequence) for the pose's sample, or null.
+template <typename Entry>
+const Entry* bySequence(const std::vector<Entry>& sorted, const storage::PoseRecord& pose) {
+  if (!pose.deviceSequence) return nullptr;
+  const auto it =
+      std::lower_bound(sorted.begin(), sorted.end(), *pose.deviceSequence,
+                       [](const Entry& r, qint64 sequence) { return r.deviceSequence < sequence; });
+  return it != sorted.end() && it->deviceSequence == *pose.deviceSequence ? &*it : nullptr;
+}
+
+}  // namespace
+
 const StoredTrialCheck::RepairedPose* StoredTrialCheck::repairOf(
     const storage::PoseRecord& pose) const {
-  if (!pose.deviceSequence) return nullptr;
-  const auto it = std::lower_bound(
-      repairedPoses.begin(), repairedPoses.end(), *pose.deviceSequence,
-      [](const RepairedPose& r, qint64 sequence) { return r.deviceSequence < sequence; });
-  return it != repairedPoses.end() && it->deviceSequence == *pose.deviceSequence ? &*it : nullptr;
+  return bySequence(repairedPoses, pose);
+}
+
+const StoredTrialCheck::ReframedPose* StoredTrialCheck::reframeOf(
+    const storage::PoseRecord& pose) const {
+  return bySequence(reframedPoses, pose);
 }
 
 StoredTrialCheck checkStoredTrial(storage::ClinicalRecords& records, qint64 trialId,
@@ -310,6 +326,35 @@ StoredTrialCheck computeCheck(const CheckSetup& setup, const std::vector<storage
     out.repairedWithout = repair.wire;
     out.repairedWithoutId = out.profile.sensors[static_cast<std::size_t>(repair.wire)].id;
   }
+  // A base slip (and nothing else) re-expressed in the start's base frame instead of left out;
+  // the samples the wire test flagged stay out.
+  const device::SlipReframe reframe = device::reframeBaseSlip(check);
+  if (!reframe.applied) {
+    bool slip = false;
+    for (const device::ImuFault& f : check.faults)
+      slip = slip || f.kind == device::ImuFaultKind::BaseSlip;
+    if (slip) out.reframeRefused = reframe.reason;
+    return out;
+  }
+  out.excludedSequences.clear();
+  out.slipRotation_deg = reframe.rotation_deg;
+  for (std::size_t i = 0; i < raw.size() && i < reframe.leftOut.size(); ++i) {
+    const qint64 sequence = raw[i].deviceSequence;
+    if (reframe.leftOut[i]) {
+      out.excludedSequences.push_back(sequence);
+      continue;
+    }
+    const auto p = poseOf.find(sequence);
+    if (p == poseOf.end()) continue;
+    const Eigen::Matrix3d& R = reframe.R_start_base[i];
+    out.reframedPoses.push_back({sequence, R * p->second->A_mm, R * p->second->B_mm,
+                                 R * p->second->C_mm, reframe.progress[i]});
+  }
+  std::sort(out.excludedSequences.begin(), out.excludedSequences.end());
+  std::sort(out.reframedPoses.begin(), out.reframedPoses.end(),
+            [](const StoredTrialCheck::ReframedPose& a, const StoredTrialCheck::ReframedPose& b) {
+              return a.deviceSequence < b.deviceSequence;
+            });
   return out;
 }
 

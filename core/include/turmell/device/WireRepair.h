@@ -13,8 +13,9 @@
 // trial's affected samples are solved again from the six other wires (PoseEstimator with
 // PoseOptions::withoutSensor), so that the trial keeps its movement. Where the six wires do not
 // fix the pose well (Conditioning.h's worstVertexGain above the limit) a sample falls back to
-// what device::excludedSamples says. A base slip is not repaired: its samples stay out, and so
-// do those of an unnamed disagreement.
+// what device::excludedSamples says. A base slip is not repaired here (all seven wires moved
+// with the base) but turned back by the base gyro (device/SlipReframe.h); the samples of an
+// unnamed disagreement stay out.
 namespace turmell::device {
 
 // Which samples of a trial with a named wire fault are re-solved.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <QJsonObject>
 #include <QString>
 #include <cstdint>
@@ -18,14 +19,19 @@
 //
 // The poses of a session are those of its accepted trials (status complete; recording,
 // interrupted and rejected trials are left out) with pose status ok, in trial start order and
-// sample order within a trial, less the samples the IMU cross-check of their trial leaves out
-// (session/TrialImuCheck.h, device::excludedSamples: nothing of a clean trial; the flagged
-// samples of a faulted one, and everything after a base slip), and with the poses of a named
-// wire fault (slack, snag) solved again from the six other wires where they fix the pose
-// (device/WireRepair.h: those samples are used, not left out). A trial whose check is not
-// available (no IMU data, too short, old data) is used whole, and SessionInput says so.
+// sample order within a trial, as the IMU cross-check of their trial (session/TrialImuCheck.h)
+// says to use them:
+// - a clean trial, or one the check cannot check (no IMU data, too short, old data; SessionInput
+//   says so), whole;
+// - a named wire fault (slack, snag): its samples' poses solved again from the six other wires
+//   where they fix the pose (device/WireRepair.h), the rest of what the check flagged left out;
+// - a base slip: every pose turned back into the trial's starting base frame by the base gyro
+//   (device/SlipReframe.h), with one offset group per trial for the slip's translation, which
+//   the fit estimates; the samples the wire test flagged left out;
+// - anything else the check flagged (device::excludedSamples), left out.
 // `turmell-cli export --poses` writes exactly these, to full precision, so `turmell-cli fit` of
-// the export reproduces the stored result digit for digit; the C3D export's frames are the same.
+// the export reproduces the stored result digit for digit; the C3D export's frames are the same
+// (without a slip's fitted translation).
 namespace turmell::session {
 
 // The IMU cross-check of one accepted trial as the analysis used it.
@@ -42,6 +48,19 @@ struct TrialImuSummary {
   QString repairedWithout;
   // Samples of the named fault left out because the six other wires do not fix their pose well.
   int repairRefused = 0;
+  // Of the ok poses, used re-expressed in the trial's starting base frame after a base slip
+  // (StoredTrialCheck::reframedPoses), and the base's largest rotation; or why a slip could not
+  // be re-expressed (its samples are then left out).
+  int reframedSamples = 0;
+  double slipRotation_deg = 0.0;
+  QString reframeRefused;
+  // The slip's translation the fit estimated for this trial (base frame, mm; makeResult sets it
+  // from analysis::FitResult::offsets_mm); none before the fit or without a re-expressed slip.
+  std::optional<Eigen::Vector3d> slipOffset_mm;
+  // Per pose usedTrialPoses returned, in its order: the slip's progress f of a re-expressed pose
+  // (analysis::LabelledPose::offsetScale), −1 for a pose in the base frame as stored. Empty when
+  // nothing was re-expressed. Not stored with the result.
+  std::vector<double> slipProgress;
 };
 
 // One line for a person about a trial's check: "IMU check clean", "not checked by the IMUs
@@ -84,12 +103,20 @@ std::vector<storage::PoseRecord> usedTrialPoses(storage::ClinicalRecords& record
                                                 TrialImuSummary* summary = nullptr,
                                                 ImuExclusion imu = ImuExclusion::Apply);
 
+// The vertices of the used poses where the fit saw them: usedTrialPoses' poses, with a
+// re-expressed slip's fitted translation (`summary.slipOffset_mm` times each pose's progress)
+// added, for comparing them with the fitted model (the report's model residual and angles).
+// `summary` is the one usedTrialPoses filled, with the offset of the stored result.
+std::vector<storage::PoseRecord> fittedTrialPoses(std::vector<storage::PoseRecord> used,
+                                                  const TrialImuSummary& summary);
+
 // The IMU check of a session's analysis for its stored result: {"trials": [{"trial",
 // "checked", "reason" (when not checked), "faults": [{"kind", "sensor", "first_s", "last_s"}],
 // "excluded_samples", "repaired_samples", "repaired_without" (sensor id or null),
-// "repair_refused"}], "excluded_samples": total, "repaired_samples": total,
-// "unchecked_trials": n}; and back (trials whose
-// entry is missing or malformed are left out; an old result without the key gives none).
+// "repair_refused", "reframed_samples", "slip_rotation_deg", "slip_offset_mm" ([x, y, z], when
+// fitted), "reframe_refused" (when a slip could not be re-expressed)}], "excluded_samples": total,
+// "repaired_samples": total, "reframed_samples": total, "unchecked_trials": n}; and back (trials
+// whose entry is missing or malformed are left out; an old result without the key gives none).
 QJsonObject imuCheckToJson(const std::vector<TrialImuSummary>& checks);
 std::vector<TrialImuSummary> imuCheckFromJson(const QJsonObject& imuCheck);
 // The "imu_check" of a stored result's parameters JSON; empty when it has none.

@@ -58,6 +58,24 @@ struct StoredTrialCheck {
   int repairRefused = 0;
   // The re-solved pose of a stored pose, or null (no device sequence, or not re-solved).
   const RepairedPose* repairOf(const storage::PoseRecord& pose) const;
+
+  // A base slip re-expressed (device/SlipReframe.h): the poses of the trial's samples turned
+  // back into the base frame of the trial's start by the base gyro's rotation, by device
+  // sequence (ascending), with the slip's progress f of each: the vertices are known up to f·s,
+  // s the slip's translation, which the axis fit estimates (one 3-vector per trial). Empty when
+  // the trial has no slip or it could not be re-expressed (reframeRefused says why; its samples
+  // are then left out as before). Those samples are not in excludedSequences.
+  struct ReframedPose {
+    qint64 deviceSequence = 0;
+    Eigen::Vector3d A_mm = Eigen::Vector3d::Zero();
+    Eigen::Vector3d B_mm = Eigen::Vector3d::Zero();
+    Eigen::Vector3d C_mm = Eigen::Vector3d::Zero();
+    double progress = 0.0;
+  };
+  std::vector<ReframedPose> reframedPoses;
+  double slipRotation_deg = 0.0;  // the base's largest rotation (re-expressed slips)
+  QString reframeRefused;
+  const ReframedPose* reframeOf(const storage::PoseRecord& pose) const;
 };
 
 StoredTrialCheck checkStoredTrial(storage::ClinicalRecords& records, qint64 trialId,
