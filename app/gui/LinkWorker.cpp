@@ -12,6 +12,7 @@
 #include "turmell/analysis/Simulator.h"
 #include "turmell/analysis/TrialQuality.h"
 #include "turmell/analysis/TwoAxisModel.h"
+#include "turmell/device/SlipReframe.h"
 #include "turmell/device/WireRepair.h"
 #include "turmell/geometry/Units.h"
 #include "turmell/session/DeviceCalibration.h"
@@ -521,6 +522,13 @@ ui::ImuCheck LinkWorker::checkImus(bool whatTheAnalysisDoes) const {
     out.repairedSamples = repair.repaired;
     if (repair.repaired > 0 && repair.wire >= 0 && repair.wire < device::kSensorCount)
       out.repairedWithout = m_profile.sensors[static_cast<std::size_t>(repair.wire)].id;
+    // A slipped base (and nothing else): turned back by the base gyro instead of left out.
+    const device::SlipReframe reframe = device::reframeBaseSlip(check);
+    if (reframe.applied) {
+      out.excludedSamples = reframe.leftOutCount;
+      out.reframedSamples = reframe.reframed;
+      out.slipRotation_deg = reframe.rotation_deg;
+    }
   }
   if (m_checkSamples.empty()) return out;
   const auto last = static_cast<int>(m_checkSamples.size()) - 1;

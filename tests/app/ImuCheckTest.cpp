@@ -5,7 +5,8 @@
 // ends, its Accept button must say that the flagged samples are left out, the accepted step
 // must keep saying so, and the clean trials must read clean. Then the stored trials, checked again
 // as db check and the analysis check them, must say the same, and everything the window wrote
-// must match the audit log.
+// must match the audit log. A second run slips the base in every inversion trial: the screen
+// must say those samples are turned back by the base's rotation, not left out.
 #include <gtest/gtest.h>
 
 #include <QApplication>
@@ -17,6 +18,7 @@
 #include <QTimer>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 
 #include "SessionController.h"
@@ -45,23 +47,31 @@ struct Seen {
   QString state;                // the state line then
 };
 
-TEST(ImuCheckOnTheCaptureScreen, NamesTheSlackWireAndReSolvesItsSamplesOnlyWhereItIs) {
-  QTemporaryDir dir;
-  ASSERT_TRUE(dir.isValid());
+// The scripted demo session in a window built as main.cpp builds it, with `fault` injected into
+// every trial of `faulted`; what the capture screen showed at each step, and the plan's steps at
+// the end.
+struct WatchedDemo {
+  QTemporaryDir dir;  // the records, records.sqlite
+  std::optional<storage::DatabaseConfig> config;
+  std::map<int, Seen> seen;
+  std::vector<ui::CaptureView::Step> steps;
+};
+
+void watchDemo(acquisition::InjectedFault fault, int sensor, ui::TrialKind faulted,
+               WatchedDemo* out) {
+  ASSERT_TRUE(out->dir.isValid());
   QString error;
-  const auto config =
-      storage::DatabaseConfig::fromString(dir.filePath(QStringLiteral("records.sqlite")), &error);
-  ASSERT_TRUE(config.has_value()) << error.toStdString();
-  const device::DeviceProfile profile = device::defaultDeviceProfile();
-  const QString wire = profile.sensors[kSlackWire].id;
+  out->config = storage::DatabaseConfig::fromString(
+      out->dir.filePath(QStringLiteral("records.sqlite")), &error);
+  ASSERT_TRUE(out->config.has_value()) << error.toStdString();
   ui::MainWindow window;
-  SessionController controller(window, ui::AppSettings{}, *config, profile);
+  SessionController controller(window, ui::AppSettings{}, *out->config,
+                               device::defaultDeviceProfile());
   QString message;
   ASSERT_TRUE(controller.openRecords(&message)) << message.toStdString();
   window.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
-  controller.setSimulatedFault(acquisition::InjectedFault::Slack, kSlackWire,
-                               ui::TrialKind::Flexion);
+  controller.setSimulatedFault(fault, sensor, faulted);
 
   ui::CaptureView* capture = window.captureView();
   auto* imu = capture->findChild<QLabel*>(QStringLiteral("imuCheck"));
@@ -72,7 +82,7 @@ TEST(ImuCheckOnTheCaptureScreen, NamesTheSlackWireAndReSolvesItsSamplesOnlyWhere
   ASSERT_NE(stateLine, nullptr);
 
   // What the screen showed, step by step (polled: the demo accepts 400 ms after a trial ends).
-  std::map<int, Seen> seen;
+  std::map<int, Seen>& seen = out->seen;
   QTimer poll;
   poll.setInterval(20);
   QObject::connect(&poll, &QTimer::timeout, [&] {
@@ -82,8 +92,13 @@ TEST(ImuCheckOnTheCaptureScreen, NamesTheSlackWireAndReSolvesItsSamplesOnlyWhere
     if (state == ui::CaptureView::StepState::Recording) seen[step].recording.insert(imu->text());
     if (state == ui::CaptureView::StepState::Review && seen[step].review.isEmpty()) {
       seen[step].review = imu->text();
-      // TURMELL_IMU_SCREENSHOT=<file.png>: the capture screen of the first faulted trial.
-      const QString shot = qEnvironmentVariable("TURMELL_IMU_SCREENSHOT");
+      // TURMELL_IMU_SCREENSHOT=<file.png>: the capture screen of the first faulted trial (one
+      // file per fault: <file>-<fault>.png).
+      QString shot = qEnvironmentVariable("TURMELL_IMU_SCREENSHOT");
+      if (!shot.isEmpty())
+        shot.replace(
+            QStringLiteral(".png"),
+            QStringLiteral("-%1.png").arg(QLatin1String(acquisition::injectedFaultName(fault))));
       // Taken 200 ms on, once the layout has settled around the new texts.
       if (!shot.isEmpty() && imu->text().startsWith(QStringLiteral("✖")) && !QFile::exists(shot))
         QTimer::singleShot(200, &window, [&window, shot] { window.grab().save(shot); });
@@ -102,11 +117,21 @@ TEST(ImuCheckOnTheCaptureScreen, NamesTheSlackWireAndReSolvesItsSamplesOnlyWhere
   ASSERT_TRUE(QTest::qWaitFor([&] { return finished; }, kDemoTimeout_ms));
   poll.stop();
   ASSERT_TRUE(ok) << window.notice()->text().toStdString();
+  out->steps = capture->steps();
+}
 
-  const auto& steps = capture->steps();
+TEST(ImuCheckOnTheCaptureScreen, NamesTheSlackWireAndReSolvesItsSamplesOnlyWhereItIs) {
+  const QString wire = device::defaultDeviceProfile().sensors[kSlackWire].id;
+  WatchedDemo demo;
+  ASSERT_NO_FATAL_FAILURE(
+      watchDemo(acquisition::InjectedFault::Slack, kSlackWire, ui::TrialKind::Flexion, &demo));
+  const auto& config = demo.config;
+  const std::map<int, Seen>& seen = demo.seen;
+
+  const auto& steps = demo.steps;
   int flexion = 0, clean = 0;
   for (std::size_t i = 0; i < steps.size(); ++i) {
-    const Seen& s = seen[static_cast<int>(i)];
+    const Seen& s = seen.at(static_cast<int>(i));
     const std::string where = "step " + std::to_string(i + 1) + " (" +
                               ui::CaptureView::kindName(steps[i].kind).toStdString() + ")";
     ASSERT_FALSE(s.review.isEmpty()) << where << ": never seen in review";
@@ -184,6 +209,51 @@ TEST(ImuCheckOnTheCaptureScreen, NamesTheSlackWireAndReSolvesItsSamplesOnlyWhere
   EXPECT_TRUE(content.ok) << content.mismatches.size() << " mismatches, "
                           << content.directSql.size() << " direct SQL changes";
   EXPECT_EQ(content.trialsSealed, storedFaulty + storedClean);
+}
+
+// A base that slips in every inversion trial: the screen says the base moved, that the analysis
+// turns those samples back by the base's rotation (nothing is left out), and the stored trials
+// checked again say the same.
+TEST(ImuCheckOnTheCaptureScreen, SaysASlippedBaseIsTurnedBackRatherThanLeftOut) {
+  WatchedDemo demo;
+  ASSERT_NO_FATAL_FAILURE(
+      watchDemo(acquisition::InjectedFault::BaseSlip, -1, ui::TrialKind::Inversion, &demo));
+  const auto& config = demo.config;
+  int slipped = 0;
+  for (std::size_t i = 0; i < demo.steps.size(); ++i) {
+    const Seen& s = demo.seen.at(static_cast<int>(i));
+    if (demo.steps[i].kind != ui::TrialKind::Inversion) continue;
+    ++slipped;
+    EXPECT_TRUE(s.review.startsWith(QStringLiteral("✖"))) << s.review.toStdString();
+    EXPECT_TRUE(s.review.contains(QStringLiteral("the base moved on the shank")))
+        << s.review.toStdString();
+    EXPECT_TRUE(s.review.contains(QStringLiteral("turned back by the base's")))
+        << s.review.toStdString();
+    EXPECT_FALSE(s.review.contains(QStringLiteral("left out"))) << s.review.toStdString();
+    EXPECT_TRUE(s.accept.contains(QStringLiteral("turned back by the base's rotation")))
+        << s.accept.toStdString();
+    EXPECT_TRUE(s.state.contains(QStringLiteral("base slipped on the shank")))
+        << s.state.toStdString();
+    EXPECT_TRUE(demo.steps[i].summary.contains(QStringLiteral("turned back")))
+        << demo.steps[i].summary.toStdString();
+  }
+  EXPECT_GE(slipped, 1);
+  auto db = storage::Database::open(*config);
+  ASSERT_NE(db, nullptr);
+  storage::ClinicalRecords records(*db);
+  int stored = 0;
+  for (const storage::Patient& p : records.patients())
+    for (const storage::Session& session : records.sessionsOfPatient(p.id))
+      for (const storage::Trial& t : records.trialsOfSession(session.id)) {
+        if (t.status != storage::TrialStatus::Complete || t.kind != storage::TrialKind::Inversion)
+          continue;
+        const session::StoredTrialCheck check = session::checkStoredTrial(records, t.id);
+        ++stored;
+        EXPECT_FALSE(check.reframedPoses.empty())
+            << "trial " << t.id << ": " << check.reframeRefused.toStdString();
+        EXPECT_TRUE(check.excludedSequences.empty()) << "trial " << t.id;
+      }
+  EXPECT_EQ(stored, slipped);
 }
 
 }  // namespace

@@ -29,6 +29,16 @@ bool repairedWhole(const TrialQuality& q) {
   return hasFault(q) && q.imu->repairedSamples > 0 && q.imu->excludedSamples == 0;
 }
 
+// A slipped base's samples all turned back by the base gyro: nothing is left out.
+bool reframedWhole(const TrialQuality& q) {
+  return hasFault(q) && q.imu->reframedSamples > 0 && q.imu->excludedSamples == 0;
+}
+
+// Whether a trial's flagged samples are left out rather than all re-solved or turned back.
+bool leavesOut(const ImuCheck& imu) {
+  return imu.excludedSamples > 0 || (imu.repairedSamples == 0 && imu.reframedSamples == 0);
+}
+
 }  // namespace
 
 CaptureView::CaptureView(QWidget* parent) : QWidget(parent) {
@@ -339,8 +349,9 @@ void CaptureView::accept() {
     if (imu.repairedSamples > 0)
       what << tr("wire %1 left out of %n sample(s)", "", imu.repairedSamples)
                   .arg(imu.repairedWithout);
-    if (imu.excludedSamples > 0 || imu.repairedSamples == 0)
-      what << tr("%n sample(s) left out", "", imu.excludedSamples);
+    if (imu.reframedSamples > 0)
+      what << tr("%n sample(s) turned back by the base's rotation", "", imu.reframedSamples);
+    if (leavesOut(imu)) what << tr("%n sample(s) left out", "", imu.excludedSamples);
     m_steps[m_current].summary +=
         QStringLiteral(" · ") + tr("IMU fault: %1").arg(what.join(QStringLiteral(", ")));
   }
@@ -429,6 +440,13 @@ void CaptureView::refresh() {
                  "accept it and the analysis solves those samples from the six other wires.")
                   .arg(m_quality.imu->repairedWithout));
           m_state->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
+        } else if (m_hasQuality && reframedWhole(m_quality)) {
+          m_state->setText(
+              tr("The IMUs found that the base slipped on the shank (%1°): redo the trial "
+                 "(tighten the strap first), or accept it and the analysis turns those samples "
+                 "back by the base's rotation and fits its shift.")
+                  .arg(QLocale().toString(m_quality.imu->slipRotation_deg, 'f', 1)));
+          m_state->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
         } else if (m_hasQuality && hasFault(m_quality)) {
           m_state->setText(
               tr("The IMUs found a fault in this trial: redo it (check the wire or the base "
@@ -451,6 +469,8 @@ void CaptureView::refresh() {
   m_accept->setText(
       state == StepState::Review && m_hasQuality && repairedWhole(m_quality)
           ? tr("&Accept, re-solved without wire %1").arg(m_quality.imu->repairedWithout)
+      : state == StepState::Review && m_hasQuality && reframedWhole(m_quality)
+          ? tr("&Accept, turned back by the base's rotation")
       : state == StepState::Review && m_hasQuality && hasFault(m_quality)
           ? tr("&Accept without %n flagged sample(s)", "", m_quality.imu->excludedSamples)
           : tr("&Accept trial"));
@@ -499,7 +519,10 @@ void CaptureView::refresh() {
       if (q.imu->repairedSamples > 0)
         use << tr("%n sample(s) re-solved without wire %1", "", q.imu->repairedSamples)
                    .arg(q.imu->repairedWithout);
-      if (q.imu->excludedSamples > 0 || q.imu->repairedSamples == 0)
+      if (q.imu->reframedSamples > 0)
+        use << tr("%n sample(s) turned back by the base's %1°", "", q.imu->reframedSamples)
+                   .arg(QLocale().toString(q.imu->slipRotation_deg, 'f', 1));
+      if (leavesOut(*q.imu))
         use << tr("%n sample(s) left out of the analysis", "", q.imu->excludedSamples);
       setVerdict(m_imu,
                  faults.join(QStringLiteral("; ")) + QStringLiteral(" — ") +

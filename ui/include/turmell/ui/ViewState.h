@@ -106,6 +106,10 @@ struct ImuCheck {
   // slack or snag on a wire the six others can replace.
   int repairedSamples = 0;
   QString repairedWithout;  // that wire's id; empty when nothing is re-solved
+  // Used turned back into the base's frame before it slipped, by the base gyro's rotation
+  // (device/SlipReframe.h), the base's largest rotation.
+  int reframedSamples = 0;
+  double slipRotation_deg = 0.0;
   std::vector<ImuFaultView> faults;
   bool clean() const { return available && faults.empty(); }
 };
