@@ -65,8 +65,11 @@ int runCapture(const QStringList& arguments) {
       QStringLiteral("exclude-faulted"),
       QStringLiteral("Exclude the whole trial from the session's analysis when the IMU check "
                      "names a fault (default: keep it; the fit leaves out the flagged samples)."));
-  parser.addOptions(
-      {simulate, port, database, patient, side, trial, seconds, examiner, pose, excludeFaulted});
+  const FaultCliOptions fault = makeFaultOptions(QStringLiteral(
+      "the trial's movement (flexion or inversion, the default) or, for a neutral trial, "
+      "neutral (the middle 60 % of it); with --simulate only"));
+  parser.addOptions({simulate, port, database, patient, side, trial, seconds, examiner, pose,
+                     excludeFaulted, fault.fault, fault.sensor, fault.trial});
   const SignInOptions signInOptions = signInOptionSpecs();
   parser.addOptions({signInOptions.user, signInOptions.passwordFile});
   if (auto exit = parseOptionsOrExit(parser, arguments, command)) return *exit;
@@ -92,6 +95,16 @@ int runCapture(const QStringList& arguments) {
   if (!duration || *duration <= 0 || *duration > 3600) {
     printError(command, QStringLiteral("--seconds \"%1\" is not a duration in (0, 3600] s")
                             .arg(parser.value(seconds)));
+    return kExitUsage;
+  }
+  // A fault for the simulated device (the tests and the demonstrations of the IMU check).
+  FaultChoice faultChoice;
+  if (auto exit = readFaultOptions(parser, fault, command, device::defaultDeviceProfile(),
+                                   {storage::toString(*kind)}, &faultChoice))
+    return *exit;
+  if (faultChoice.kind != acquisition::InjectedFault::None && !parser.isSet(simulate)) {
+    printError(command, QStringLiteral("--fault injects a fault into the simulated device: it "
+                                       "needs --simulate"));
     return kExitUsage;
   }
   acquisition::PoseMethod poseMethod = acquisition::PoseMethod::LeastSquares;
@@ -144,6 +157,7 @@ int runCapture(const QStringList& arguments) {
     o.scriptSeconds = *duration;
     o.profile = nominal;
     o.seed = static_cast<std::uint64_t>(QDateTime::currentMSecsSinceEpoch());
+    if (auto exit = injectFault(faultChoice, *duration, command, &o)) return *exit;
     transport = std::make_unique<acquisition::SimulatedTransport>(o);
   } else {
     acquisition::SerialOptions o;

@@ -72,6 +72,27 @@ std::optional<int> readFaultOptions(const QCommandLineParser& parser, const Faul
   return std::nullopt;
 }
 
+std::optional<int> injectFault(const FaultChoice& choice, double seconds, const QString& command,
+                               acquisition::SimulatorOptions* options) {
+  if (choice.kind == acquisition::InjectedFault::None) return std::nullopt;
+  const auto window = acquisition::faultWindow(
+      acquisition::MovementScript::make(options->trial, seconds, options->script), choice.trial);
+  if (!window) {
+    printError(
+        command,
+        QStringLiteral("--fault-trial \"%1\": the %2 recording of %3 s has no such movement")
+            .arg(choice.trial, QString::fromLatin1(acquisition::trialKindName(options->trial)))
+            .arg(seconds));
+    return kExitUsage;
+  }
+  acquisition::FaultInjection& f = options->faults.injected;
+  f.kind = choice.kind;
+  f.sensor = choice.sensor;
+  f.start_s = window->first;
+  f.end_s = window->second;
+  return std::nullopt;
+}
+
 void warnAboutImuCheck(const QString& command, const session::TrialImuSummary& check,
                        const QString& trialKind) {
   if (check.checked && check.faults.empty()) return;

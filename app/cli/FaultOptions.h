@@ -11,7 +11,8 @@
 #include "turmell/device/DeviceProfile.h"
 #include "turmell/session/SessionAnalysis.h"
 
-// --fault, --fault-sensor and --fault-trial of `simulate` and `demo`: a slack or snagged wire
+// --fault, --fault-sensor and --fault-trial of `simulate`, `demo` and `capture --simulate`: a
+// slack or snagged wire
 // or a slipping base injected into one trial (acquisition::FaultInjection).
 namespace turmell::cli {
 
@@ -37,6 +38,13 @@ struct FaultChoice {
 std::optional<int> readFaultOptions(const QCommandLineParser& parser, const FaultCliOptions& o,
                                     const QString& command, const device::DeviceProfile& profile,
                                     const QStringList& allowedTrials, FaultChoice* out);
+
+// Puts the chosen fault (none: nothing) into the simulator's options, over the movement window
+// of its script (--fault-trial, or the script's first movement; a neutral script's middle 60 %).
+// A --fault-trial the script of `seconds` does not have prints a one-line error and returns
+// kExitUsage.
+std::optional<int> injectFault(const FaultChoice& choice, double seconds, const QString& command,
+                               acquisition::SimulatorOptions* options);
 
 // A stored trial with a named fault is not accepted silently: prints one warning line on stderr
 // naming the trial, the fault, the wire and how many samples the axis fit leaves out; a trial

@@ -186,22 +186,7 @@ int runSimulate(const QStringList& arguments) {
                                     QStringLiteral("inversion"), QStringLiteral("coupled")},
                                    &faultChoice))
     return *exit;
-  if (faultChoice.kind != acquisition::InjectedFault::None) {
-    const auto window = acquisition::faultWindow(
-        acquisition::MovementScript::make(o.trial, secondsValue, o.script), faultChoice.trial);
-    if (!window) {
-      printError(command, QStringLiteral("--fault-trial \"%1\": the %2 recording of %3 s has no "
-                                         "such movement")
-                              .arg(faultChoice.trial,
-                                   QString::fromLatin1(acquisition::trialKindName(o.trial)))
-                              .arg(secondsValue));
-      return kExitUsage;
-    }
-    o.faults.injected.kind = faultChoice.kind;
-    o.faults.injected.sensor = faultChoice.sensor;
-    o.faults.injected.start_s = window->first;
-    o.faults.injected.end_s = window->second;
-  }
+  if (auto exit = injectFault(faultChoice, secondsValue, command, &o)) return *exit;
 
   std::optional<double> disconnectAt;
   if (parser.isSet(disconnect)) disconnectAt = disconnectValue;

@@ -250,6 +250,52 @@ TEST(ExportCli, BadArgumentsAreNamed) {
   EXPECT_EQ(runCli({"export", "--database", f.path, "--session", "1"}).exitCode, 2);
 }
 
+// capture --simulate --fault: the fault injected into the simulated device is named on stderr
+// in one line when the trial ends, the JSON's imu_check lists it, and --exclude-faulted keeps the
+// whole trial out of the analysis with the fault as the reason.
+TEST(CaptureCli, AnInjectedFaultIsNamedAndExcludeFaultedKeepsTheTrialOut) {
+  QTemporaryDir dir;
+  const QString db = dir.filePath("capture.sqlite");
+  const CliResult r = runCli({"capture", "--simulate", "--database", db, "--patient", "Pau Riera",
+                              "--trial", "flexion", "--seconds", "8", "--fault", "snag",
+                              "--fault-sensor", "l2M1", "--exclude-faulted"});
+  ASSERT_EQ(r.exitCode, 0) << r.errLine().toStdString();
+  const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+  const qint64 trial = o.value("trial").toInteger();
+  EXPECT_TRUE(o.value("excluded").toBool());
+  const QJsonArray faults = o.value("imu_check").toObject().value("faults").toArray();
+  ASSERT_EQ(faults.size(), 1);
+  EXPECT_EQ(faults[0].toObject().value("kind").toString(), "wire_snag");
+  EXPECT_EQ(faults[0].toObject().value("sensor").toString(), "l2M1");
+  const QString err = QString::fromUtf8(r.err);
+  EXPECT_TRUE(err.contains(
+      QStringLiteral("warning: trial %1 (flexion): wire_snag on wire l2M1").arg(trial)))
+      << err.toStdString();
+  EXPECT_TRUE(err.contains(
+      QStringLiteral("warning: trial %1 excluded from the analysis (--exclude-faulted)")
+          .arg(trial)))
+      << err.toStdString();
+  auto opened = Database::open(DatabaseConfig::sqlite(db));
+  ASSERT_TRUE(opened);
+  const auto stored = ClinicalRecords(*opened).trial(trial);
+  ASSERT_TRUE(stored);
+  EXPECT_TRUE(stored->excluded);
+  EXPECT_TRUE(stored->exclusionReason.contains("wire_snag on wire l2M1"))
+      << stored->exclusionReason.toStdString();
+
+  // The fault belongs to the simulated device, and to the trial's own movement.
+  const CliResult port =
+      runCli({"capture", "--port", dir.filePath("tty"), "--database", db, "--patient", "Pau Riera",
+              "--trial", "flexion", "--seconds", "1", "--fault", "base_slip"});
+  EXPECT_EQ(port.exitCode, 2);
+  EXPECT_TRUE(port.errLine().contains("needs --simulate")) << port.errLine().toStdString();
+  const CliResult other =
+      runCli({"capture", "--simulate", "--database", db, "--patient", "Pau Riera", "--trial",
+              "flexion", "--seconds", "1", "--fault", "base_slip", "--fault-trial", "inversion"});
+  EXPECT_EQ(other.exitCode, 2);
+  EXPECT_TRUE(other.errLine().contains("--fault-trial")) << other.errLine().toStdString();
+}
+
 TEST(CaptureCli, SimulatedTrialIsStoredAsItArrives) {
   QTemporaryDir dir;
   const QString db = dir.filePath("capture.sqlite");
