@@ -707,10 +707,6 @@
         <translation>Comprobación IMU: ningún fallo, ninguna muestra descartada.</translation>
     </message>
     <message>
-        <source>IMU check: %1; %2 samples left out of the fit.</source>
-        <translation>Comprobación IMU: %1; %2 muestras descartadas del ajuste.</translation>
-    </message>
-    <message>
         <source>Not checked by the IMUs and used whole: trials %1.</source>
         <translation>Sin comprobar por las IMU y usadas enteras: pruebas %1.</translation>
     </message>
@@ -719,16 +715,36 @@
         <translation>Comprobación IMU</translation>
     </message>
     <message>
-        <source>IMU check: the two IMUs against the wires, per trial; the samples of a named fault are left out of the fit.</source>
-        <translation>Comprobación IMU: las dos IMU frente a los cables, por prueba; las muestras de un fallo identificado se descartan del ajuste.</translation>
+        <source>IMU check: the two IMUs against the wires, per trial. A faulty wire&apos;s samples are re-solved from the six other wires, a slipped base&apos;s turned back by the base&apos;s own rotation; what neither mends is left out of the fit. Model residual: of the poses as the fit used them.</source>
+        <translation>Comprobación IMU: las dos IMU frente a los cables, por prueba. Las muestras de un cable defectuoso se recalculan con los otros seis cables y las de una base deslizada se devuelven con el propio giro de la base; lo que ninguna de las dos corrige se descarta del ajuste. Residuo del modelo: de las poses tal como las usó el ajuste.</translation>
     </message>
     <message>
         <source>re-solved without wire %1 for %2 samples</source>
         <translation>recalculadas sin el cable %1 en %2 muestras</translation>
     </message>
     <message>
-        <source>IMU check: %1; %2 samples re-solved without the faulty wire, %3 samples left out of the fit.</source>
-        <translation>Comprobación IMU: %1; %2 muestras recalculadas sin el cable defectuoso, %3 muestras descartadas del ajuste.</translation>
+        <source>%1 samples turned back by the base&apos;s %2° (its shift fitted)</source>
+        <translation>%1 muestras devueltas por el giro de %2° de la base (su desplazamiento, ajustado)</translation>
+    </message>
+    <message>
+        <source>%1 samples re-solved without the faulty wire</source>
+        <translation>%1 muestras recalculadas sin el cable defectuoso</translation>
+    </message>
+    <message>
+        <source>%1 samples turned back into the base&apos;s frame before it slipped (the slip&apos;s shift fitted with the axes)</source>
+        <translation>%1 muestras devueltas al sistema de la base anterior al deslizamiento (el desplazamiento, ajustado junto con los ejes)</translation>
+    </message>
+    <message>
+        <source>%1 samples left out of the fit</source>
+        <translation>%1 muestras excluidas del ajuste</translation>
+    </message>
+    <message>
+        <source>IMU check: %1; %2.</source>
+        <translation>Comprobación de las IMU: %1; %2.</translation>
+    </message>
+    <message>
+        <source>IMU fault (see the IMU check)</source>
+        <translation>fallo de las IMU (vea la comprobación de las IMU)</translation>
     </message>
 </context>
 <context>
@@ -1287,12 +1303,24 @@
         <translation>Se creó el administrador %1 y tiene la sesión iniciada. A partir de ahora Turmell pide una cuenta al arrancar; añada las demás con turmell-cli account add.</translation>
     </message>
     <message>
-        <source>Only an administrator may back up or restore the records; %1 is a clinician&apos;s account.</source>
-        <translation>Solo un administrador puede hacer copias de seguridad o restaurar los registros; %1 es una cuenta de clínico.</translation>
-    </message>
-    <message>
         <source>The audit log could not record who opened this patient: %1</source>
         <translation>El registro de auditoría no pudo anotar quién abrió este paciente: %1</translation>
+    </message>
+    <message>
+        <source>Only an administrator may %1; %2 is a clinician&apos;s account.</source>
+        <translation>Solo un administrador puede %1; %2 es una cuenta de clínico.</translation>
+    </message>
+    <message>
+        <source>These are the demo&apos;s records, for the simulated device only: measure patients on the device in records with accounts (choose them in File ▸ Settings…, then start Turmell again).</source>
+        <translation>Estos son los registros de la demostración, solo para el dispositivo simulado: mida a los pacientes con el dispositivo en registros con cuentas (elíjalos en Archivo ▸ Configuración…, y vuelva a iniciar Turmell).</translation>
+    </message>
+    <message>
+        <source>back up or restore the records</source>
+        <translation>hacer o restaurar copias de seguridad de los registros</translation>
+    </message>
+    <message>
+        <source>change the settings</source>
+        <translation>cambiar la configuración</translation>
     </message>
 </context>
 <context>
@@ -1976,6 +2004,28 @@
         <translation>
             <numerusform>%n muestra recalculada sin el cable %1</numerusform>
             <numerusform>%n muestras recalculadas sin el cable %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sample(s) turned back by the base&apos;s rotation</source>
+        <translation>
+            <numerusform>%n muestra devuelta con el giro de la base</numerusform>
+            <numerusform>%n muestras devueltas con el giro de la base</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The IMUs found that the base slipped on the shank (%1°): redo the trial (tighten the strap first), or accept it and the analysis turns those samples back by the base&apos;s rotation and fits its shift.</source>
+        <translation>Las IMU detectaron que la base se deslizó sobre la pierna (%1°): repita el ensayo (apriete antes la correa) o acéptelo y el análisis devolverá esas muestras con el giro de la base y ajustará su desplazamiento.</translation>
+    </message>
+    <message>
+        <source>&amp;Accept, turned back by the base&apos;s rotation</source>
+        <translation>&amp;Aceptar, devuelto con el giro de la base</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sample(s) turned back by the base&apos;s %1°</source>
+        <translation>
+            <numerusform>%n muestra devuelta con el giro de %1° de la base</numerusform>
+            <numerusform>%n muestras devueltas con el giro de %1° de la base</numerusform>
         </translation>
     </message>
 </context>

@@ -141,13 +141,12 @@ void SessionController::lock() {
   if (m_idle) m_idle->restart();
 }
 
-bool SessionController::administering() {
+bool SessionController::administering(const QString& what) {
   if (m_access != storage::AccessMode::Accounts || !m_account ||
       storage::allows(m_account->role, storage::Permission::Administer))
     return true;
   m_window.notice()->showNotice(
-      tr("Only an administrator may back up or restore the records; %1 is a clinician's account.")
-          .arg(m_account->name),
+      tr("Only an administrator may %1; %2 is a clinician's account.").arg(what, m_account->name),
       ui::NoticeBar::Level::Warning);
   return false;
 }

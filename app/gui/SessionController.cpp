@@ -645,6 +645,17 @@ void SessionController::updateContext() {
 }
 
 void SessionController::connectTo(const ui::ConnectionRequest& request) {
+  // The demo's records (one single-user administrator, a published password) are for the
+  // simulated device: a patient measured on the real device belongs in records with accounts,
+  // as `turmell-cli capture --port` refuses too.
+  if (request.kind == ui::LinkKind::Device && m_access == storage::AccessMode::SingleUser) {
+    m_window.notice()->showNotice(
+        tr("These are the demo's records, for the simulated device only: measure patients on "
+           "the device in records with accounts (choose them in File ▸ Settings…, then start "
+           "Turmell again)."),
+        ui::NoticeBar::Level::Warning);
+    return;
+  }
   m_lastConnection = request;
   m_window.notice()->clearNotice();
   m_deviceSerial.clear();  // until the device announces itself (then the calibration is found)
@@ -1108,7 +1119,7 @@ void SessionController::updateLiveAngles(const ui::PlatformViewState& view) {
 }
 
 void SessionController::backupDatabase() {
-  if (!m_database || !administering()) return;
+  if (!m_database || !administering(tr("back up or restore the records"))) return;
   QFileDialog dialog(&m_window, tr("Back up the records database"));
   dialog.setObjectName(QStringLiteral("backupDialog"));
   dialog.setOption(QFileDialog::DontUseNativeDialog);
@@ -1130,7 +1141,7 @@ void SessionController::backupDatabase() {
 }
 
 void SessionController::restoreDatabase() {
-  if (!m_database || !administering()) return;
+  if (!m_database || !administering(tr("back up or restore the records"))) return;
   if (m_databaseConfig.backend != storage::Backend::Sqlite) {
     m_window.notice()->showNotice(
         tr("A clinic server database is backed up and restored on the server (pg_dump)."),
@@ -1224,6 +1235,9 @@ qint64 SessionController::createSession(storage::Side side, const QString& exami
 }
 
 void SessionController::editSettings() {
+  // The settings hold the clinic's limits (calibration age, trial quality, the idle lock): an
+  // administrator's (issue 18).
+  if (!administering(tr("change the settings"))) return;
   ui::SettingsDialog dialog(m_settings, &m_window);
   if (dialog.exec() != QDialog::Accepted) return;
   const QString oldLanguage = m_settings.language;

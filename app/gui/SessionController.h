@@ -118,8 +118,9 @@ class SessionController : public QObject {
   void offerAdministrator();
   void updateIdleLock();
   // True when the signed-in account may administer (or the records have no accounts); else says
-  // so in the notice bar.
-  bool administering();
+  // in the notice bar that only an administrator may do `what` ("back up or restore the
+  // records").
+  bool administering(const QString& what);
   // After the records were replaced (restore): their accounts decide again who is signed in.
   void accountsChanged();
   // An audit entry for a read of patient data (opening a patient) on a database with accounts.

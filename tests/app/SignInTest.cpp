@@ -2,8 +2,9 @@
 // window and controller over a real SQLite database: the sign-in at start (a wrong password and
 // a researcher's account are refused in the dialog, a clinician signs in), the reads of a patient
 // in the audit log under the account, the lock (by the action and after the idle time: nothing
-// of the records on screen, no action enabled, only a password opens it again), and the first
-// administrator of records without accounts, offered in the notice bar.
+// of the records on screen, no action enabled, only a password opens it again), the first
+// administrator of records without accounts, offered in the notice bar, the settings kept for
+// an administrator, and the demo's records refusing the real device.
 #include <gtest/gtest.h>
 
 #include <QApplication>
@@ -22,9 +23,11 @@
 #include "turmell/storage/ContentCheck.h"
 #include "turmell/storage/Database.h"
 #include "turmell/ui/AppSettings.h"
+#include "turmell/ui/ConnectionDialog.h"
 #include "turmell/ui/MainWindow.h"
 #include "turmell/ui/NoticeBar.h"
 #include "turmell/ui/PatientPanel.h"
+#include "turmell/ui/SettingsDialog.h"
 #include "turmell/ui/SignInDialog.h"
 
 namespace turmell::app {
@@ -140,6 +143,79 @@ TEST_F(SignIn, OnlyAClinicianOrAnAdministratorWithTheRightPasswordGetsIn) {
     EXPECT_TRUE(storage::verifyAuditChain(*db).ok);
     EXPECT_TRUE(storage::checkContent(*db).ok);  // a read changes no row
   }
+}
+
+// The settings hold the clinic's limits: a clinician is told that only an administrator may
+// change them and no dialog opens; the administrator gets the dialog.
+TEST_F(SignIn, OnlyAnAdministratorOpensTheSettings) {
+  makeProtectedRecords();
+  // The administrator first: a clinician's dialog never comes, and its answerer stays armed.
+  for (const bool administrator : {true, false}) {
+    SCOPED_TRACE(administrator ? "boss" : "alice");
+    ASSERT_NO_FATAL_FAILURE(openWindow());
+    const auto signedIn = test::answerNextModal<ui::SignInDialog>([&](ui::SignInDialog& d) {
+      if (administrator)
+        typeAndPress(d, QStringLiteral("boss"), "the boss's long password");
+      else
+        typeAndPress(d, QStringLiteral("alice"), kAlice);
+    });
+    ASSERT_TRUE(m_controller->signInAtStart());
+    ASSERT_TRUE(*signedIn);
+    m_window->show();
+    auto shown = std::make_shared<bool>(false);
+    test::answerNextModal<ui::SettingsDialog>([shown](ui::SettingsDialog& d) {
+      *shown = true;
+      d.reject();
+    });
+    m_window->action(ui::MainWindow::Action::Settings)->trigger();  // exec() returns on reject
+    QApplication::processEvents();
+    EXPECT_EQ(*shown, administrator);
+    const QString notice = m_window->notice()->text();
+    if (administrator) {
+      EXPECT_FALSE(notice.contains(QStringLiteral("Only an administrator")))
+          << notice.toStdString();
+    } else {
+      EXPECT_EQ(notice, QStringLiteral("Only an administrator may change the settings; alice is a "
+                                       "clinician's account."));
+      screenshot(*m_window, QStringLiteral("05-settings-refused"));
+    }
+    TearDown();
+  }
+}
+
+// The demo's records (one single-user administrator with a published password) take the
+// simulated device only: connecting the real device is refused with the reason.
+TEST_F(SignIn, TheDemoRecordsRefuseTheRealDevice) {
+  {
+    auto db = storage::Database::open(m_config);
+    ASSERT_TRUE(db);
+    QString error;
+    ASSERT_TRUE(
+        storage::addAccount(*db,
+                            storage::NewAccount{QString::fromLatin1(storage::kDemoAccountName),
+                                                {},
+                                                storage::Role::Administrator,
+                                                QByteArray(storage::kDemoAccountPassword),
+                                                true},
+                            &error))
+        << error.toStdString();
+  }
+  ASSERT_NO_FATAL_FAILURE(openWindow());
+  ASSERT_TRUE(m_controller->signInAtStart());  // single-user: nobody is asked
+  m_window->show();
+  ui::ConnectionRequest device;
+  device.kind = ui::LinkKind::Device;
+  device.port = m_dir.filePath(QStringLiteral("ttyUSB0"));
+  m_controller->connectTo(device);
+  EXPECT_TRUE(m_window->notice()->text().startsWith(
+      QStringLiteral("These are the demo's records, for the simulated device only")))
+      << m_window->notice()->text().toStdString();
+  screenshot(*m_window, QStringLiteral("06-demo-refuses-device"));
+  ui::ConnectionRequest simulated;
+  simulated.kind = ui::LinkKind::Simulated;
+  m_controller->connectTo(simulated);
+  EXPECT_FALSE(m_window->notice()->text().contains(QStringLiteral("demo's records")))
+      << m_window->notice()->text().toStdString();
 }
 
 TEST_F(SignIn, QuittingAtTheSignInOpensNothing) {
