@@ -142,6 +142,7 @@ TEST(DemoCli, OnPostgresqlTheResultIsReproducedByExportAndFitToo) {
     c.setDatabaseName(config->pgDatabase);
     c.setUserName(config->pgUser);
     c.setPassword(config->pgPassword);
+    c.setConnectOptions(config->postgresConnectOptions());
     if (c.open()) QSqlQuery(c).exec(QStringLiteral("DROP SCHEMA IF EXISTS %1 CASCADE").arg(schema));
     c.close();
   }

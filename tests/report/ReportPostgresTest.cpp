@@ -61,6 +61,7 @@ TEST(ReportOnPostgres, RecordsTheExportInTheSealedAuditChain) {
     db.setDatabaseName(config->pgDatabase);
     db.setUserName(config->pgUser);
     db.setPassword(config->pgPassword);
+    db.setConnectOptions(config->postgresConnectOptions());
     if (db.open())
       QSqlQuery(db).exec(QStringLiteral("DROP SCHEMA IF EXISTS %1 CASCADE").arg(config->pgSchema));
     db.close();

@@ -50,6 +50,7 @@ class BackendTest : public ::testing::TestWithParam<storage::Backend> {
       db.setDatabaseName(m_config.pgDatabase);
       db.setUserName(m_config.pgUser);
       db.setPassword(m_config.pgPassword);
+      db.setConnectOptions(m_config.postgresConnectOptions());
       if (db.open()) {
         QSqlQuery q(db);
         q.exec(QStringLiteral("DROP SCHEMA IF EXISTS %1 CASCADE").arg(m_config.pgSchema));

@@ -34,6 +34,35 @@ namespace {
 
 std::atomic<int> g_connectionCounter{0};
 
+// What to do about a TLS failure, appended to libpq's message; empty for any other failure.
+QString tlsHint(const DatabaseConfig& config, const QString& message) {
+  const QString m = message.toLower();
+  const QString authority =
+      config.pgSslRootCert.isEmpty()
+          ? QStringLiteral("libpq's default ~/.postgresql/root.crt, as no sslrootcert= is set")
+          : config.pgSslRootCert;
+  if (m.contains(QLatin1String("root certificate file")))
+    return QStringLiteral(" (sslmode=%1 needs the clinic's certificate authority: %2)")
+        .arg(config.pgSslMode, authority);
+  if (m.contains(QLatin1String("certificate verify failed")))
+    return QStringLiteral(
+               " (the server's certificate is not signed by the certificate authority in %1; "
+               "sslmode=%2)")
+        .arg(authority, config.pgSslMode);
+  if (m.contains(QLatin1String("does not match host name")) ||
+      m.contains(QLatin1String("server certificate for")))
+    return QStringLiteral(
+               " (the server's certificate is for another host name than %1; "
+               "sslmode=verify-full checks it)")
+        .arg(config.pgHost);
+  if (m.contains(QLatin1String("no encryption")))
+    return QStringLiteral(" (the server accepts this account over TLS only; sslmode=%1)")
+        .arg(config.pgSslMode);
+  if (m.contains(QLatin1String("server does not support ssl")))
+    return QStringLiteral(" (the server has no TLS; sslmode=%1 requires it)").arg(config.pgSslMode);
+  return {};
+}
+
 bool looksDamaged(const QString& message) {
   const QString m = message.toLower();
   return m.contains(QLatin1String("malformed")) || m.contains(QLatin1String("not a database")) ||
@@ -177,12 +206,14 @@ std::unique_ptr<Database> Database::open(const DatabaseConfig& config, const Ope
     self->m_db.setDatabaseName(config.pgDatabase);
     self->m_db.setUserName(config.pgUser);
     self->m_db.setPassword(config.pgPassword);
-    self->m_db.setConnectOptions(QStringLiteral("connect_timeout=10"));
+    self->m_db.setConnectOptions(config.postgresConnectOptions());
   }
-  if (!self->m_db.open())
-    return refuse(
-        OpenStatus::CannotOpen,
-        QStringLiteral("cannot open %1: %2").arg(where, sql::errorText(self->m_db.lastError())));
+  if (!self->m_db.open()) {
+    QString message =
+        QStringLiteral("cannot open %1: %2").arg(where, sql::errorText(self->m_db.lastError()));
+    if (!sqlite) message += tlsHint(config, message);
+    return refuse(OpenStatus::CannotOpen, message);
+  }
 
   QString error;
   QSqlDatabase& db = self->m_db;

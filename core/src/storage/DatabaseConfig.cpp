@@ -3,6 +3,7 @@
 #include <QDir>
 #include <QRegularExpression>
 #include <QStandardPaths>
+#include <QStringList>
 
 #include "turmell/Version.h"
 
@@ -13,7 +14,28 @@ QString DatabaseConfig::describe() const {
   QString d =
       QStringLiteral("postgresql://%1@%2:%3/%4").arg(pgUser, pgHost).arg(pgPort).arg(pgDatabase);
   if (!pgSchema.isEmpty()) d += QStringLiteral(" (schema %1)").arg(pgSchema);
+  if (pgSslMode != QLatin1String("verify-full"))
+    d += QStringLiteral(" (sslmode=%1)").arg(pgSslMode);
   return d;
+}
+
+namespace {
+
+// A libpq conninfo value, quoted ('…' with \ and ' escaped) so that blanks are kept.
+QString conninfoValue(QString value) {
+  value.replace(QLatin1Char('\\'), QStringLiteral("\\\\"));
+  value.replace(QLatin1Char('\''), QStringLiteral("\\'"));
+  return QStringLiteral("'%1'").arg(value);
+}
+
+}  // namespace
+
+QString DatabaseConfig::postgresConnectOptions() const {
+  QStringList options{QStringLiteral("connect_timeout=10"),
+                      QStringLiteral("sslmode=%1").arg(pgSslMode)};
+  if (!pgSslRootCert.isEmpty())
+    options << QStringLiteral("sslrootcert=%1").arg(conninfoValue(pgSslRootCert));
+  return options.join(QLatin1Char(';'));
 }
 
 DatabaseConfig DatabaseConfig::sqlite(const QString& path) {
@@ -63,6 +85,25 @@ std::optional<DatabaseConfig> DatabaseConfig::postgres(const QString& settings, 
       c.pgPassword = value;
     } else if (key == QLatin1String("schema")) {
       c.pgSchema = value;
+    } else if (key == QLatin1String("sslmode")) {
+      static const QStringList modes{QStringLiteral("disable"),   QStringLiteral("allow"),
+                                     QStringLiteral("prefer"),    QStringLiteral("require"),
+                                     QStringLiteral("verify-ca"), QStringLiteral("verify-full")};
+      if (!modes.contains(value)) {
+        if (error)
+          *error = QStringLiteral("PostgreSQL sslmode \"%1\" is not one of %2")
+                       .arg(value, modes.join(QStringLiteral(", ")));
+        return std::nullopt;
+      }
+      c.pgSslMode = value;
+    } else if (key == QLatin1String("sslrootcert")) {
+      // Qt's PostgreSQL driver separates its options with ';' (QSqlDatabase::setConnectOptions).
+      if (value.contains(QLatin1Char(';'))) {
+        if (error)
+          *error = QStringLiteral("PostgreSQL sslrootcert \"%1\" must not contain ';'").arg(value);
+        return std::nullopt;
+      }
+      c.pgSslRootCert = value;
     } else {
       if (error) *error = QStringLiteral("unknown PostgreSQL setting \"%1\"").arg(key);
       return std::nullopt;

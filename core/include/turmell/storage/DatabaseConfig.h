@@ -24,6 +24,13 @@ struct DatabaseConfig {
   QString pgUser;
   QString pgPassword;
   QString pgSchema;
+  // TLS (libpq's sslmode and sslrootcert). A clinic server is reached over the network with
+  // patient data on the wire: the default verifies the server's certificate and its name
+  // (verify-full) against the authority in `pgSslRootCert` (empty: libpq's default,
+  // ~/.postgresql/root.crt). disable, allow, prefer, require and verify-ca are accepted when set
+  // explicitly (docs/security.md, "The clinic server").
+  QString pgSslMode = QStringLiteral("verify-full");
+  QString pgSslRootCert;
 
   // Who is writing, for the audit log ("examiner name", "turmell-cli capture"). Empty: the
   // operating-system user name. The audit log adds the signed-in account (below), the
@@ -36,11 +43,17 @@ struct DatabaseConfig {
   // A human-readable description for messages (never contains the password).
   QString describe() const;
 
+  // PostgreSQL: the options for QSqlDatabase::setConnectOptions of Qt's QPSQL driver (libpq
+  // settings separated by ';'): the connect timeout and the TLS settings above. Every QPSQL
+  // connection of the product and its tests takes them.
+  QString postgresConnectOptions() const;
+
   // An SQLite file at `path`.
   static DatabaseConfig sqlite(const QString& path);
 
   // Parses the value of a --database option: "postgresql:host=H port=P dbname=D user=U
-  // password=W [schema=S]" (also "pg:") selects PostgreSQL; anything else is an SQLite path.
+  // password=W [schema=S] [sslmode=M] [sslrootcert=FILE]" (also "pg:") selects PostgreSQL;
+  // anything else is an SQLite path.
   // Returns no value (and sets `error`) for a malformed PostgreSQL setting.
   static std::optional<DatabaseConfig> fromString(const QString& text, QString* error = nullptr);
 
