@@ -21,13 +21,16 @@
 #include <QTimer>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "SessionController.h"
 #include "turmell/acquisition/SimulatedDevice.h"
 #include "turmell/device/DeviceProfile.h"
 #include "turmell/storage/AuditLog.h"
+#include "turmell/storage/Backup.h"
 #include "turmell/storage/ClinicalRecords.h"
 #include "turmell/storage/Database.h"
 #include "turmell/storage/DatabaseConfig.h"
@@ -43,31 +46,92 @@ namespace {
 constexpr int kDemoTimeout_ms = 240000;  // the whole scripted session, shared machine
 constexpr int kTimeout_ms = 60000;
 
+// Answers a file dialog with `path` typed into its file name field, as a user would
+// (QFileDialog::selectFile leaves the field alone while it has the focus), and accepts it at
+// once, before the dialog's background read of the folder can put its proposed name back.
+// False (nothing accepted) when the dialog does not take the path.
+bool typeAndAccept(QFileDialog* dialog, const QString& path) {
+  if (auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit")))
+    name->setText(path);
+  else
+    dialog->selectFile(path);
+  if (dialog->selectedFiles().value(0) != path) {
+    std::fprintf(stderr, "the file dialog selects %s, not %s; again\n",
+                 qPrintable(dialog->selectedFiles().value(0)), qPrintable(path));
+    return false;
+  }
+  QMetaObject::invokeMethod(dialog, "accept", Qt::DirectConnection);
+  return true;
+}
+
+// The scripted demo runs once for the suite, through a window and controller of its own; each
+// test then works on a copy of its records (its own audit entries), reopened in a new window at
+// the demo's session, as a user reopening the session would find it.
 class ReportExportTest : public ::testing::Test {
  protected:
+  static void TearDownTestSuite() {
+    delete s_demoDir;
+    s_demoDir = nullptr;
+  }
+
+  // Runs the GUI demo into s_demoDir once; false (with the reason) when it failed.
+  static bool demoRecords(std::string* why) {
+    if (s_demoDir) {
+      *why = s_demoFailure;
+      return s_demoFailure.empty();
+    }
+    s_demoDir = new QTemporaryDir();
+    const QString path = s_demoDir->filePath(QStringLiteral("demo.sqlite"));
+    ui::MainWindow window;
+    SessionController controller(window, ui::AppSettings{}, storage::DatabaseConfig::sqlite(path),
+                                 device::defaultDeviceProfile());
+    QString message;
+    if (!controller.openRecords(&message)) {
+      s_demoFailure = "the records cannot be opened: " + message.toStdString();
+    } else {
+      window.show();
+      bool finished = false, ok = false;
+      QObject::connect(&controller, &SessionController::demoFinished, &window, [&](bool result) {
+        finished = true;
+        ok = result;
+      });
+      controller.runDemo();
+      if (!QTest::qWaitFor([&] { return finished; }, kDemoTimeout_ms))
+        s_demoFailure = "the demo did not finish";
+      else if (!ok)
+        s_demoFailure = "the demo failed: " + window.notice()->text().toStdString();
+    }
+    *why = s_demoFailure;
+    return s_demoFailure.empty();
+  }
+
   void SetUp() override {
     ASSERT_TRUE(m_dir.isValid());
-    QString error;
+    std::string why;
+    ASSERT_TRUE(demoRecords(&why)) << why;
     m_dbPath = m_dir.filePath(QStringLiteral("records.sqlite"));
-    const auto config = storage::DatabaseConfig::fromString(m_dbPath, &error);
-    ASSERT_TRUE(config.has_value()) << error.toStdString();
+    const storage::BackupReport copy =
+        storage::backupFile(s_demoDir->filePath(QStringLiteral("demo.sqlite")), m_dbPath);
+    ASSERT_TRUE(copy.ok) << copy.message.toStdString();
+    const std::optional<storage::Result> result = storedResult();
+    ASSERT_TRUE(result.has_value());
+
     m_window = std::make_unique<ui::MainWindow>();
-    m_controller = std::make_unique<SessionController>(*m_window, ui::AppSettings{}, *config,
+    m_controller = std::make_unique<SessionController>(*m_window, ui::AppSettings{},
+                                                       storage::DatabaseConfig::sqlite(m_dbPath),
                                                        device::defaultDeviceProfile());
     QString message;
     ASSERT_TRUE(m_controller->openRecords(&message)) << message.toStdString();
     m_window->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
-
-    bool finished = false, ok = false;
-    QObject::connect(m_controller.get(), &SessionController::demoFinished, m_window.get(),
-                     [&](bool result) {
-                       finished = true;
-                       ok = result;
-                     });
-    m_controller->runDemo();
-    ASSERT_TRUE(QTest::qWaitFor([&] { return finished; }, kDemoTimeout_ms));
-    ASSERT_TRUE(ok) << m_window->notice()->text().toStdString();
+    qint64 shown = 0;
+    QObject::connect(m_controller.get(), &SessionController::resultShown, m_window.get(),
+                     [&](qint64 r) { shown = r; });
+    ASSERT_TRUE(m_controller->openSession(result->sessionId))
+        << m_window->notice()->text().toStdString();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return shown == result->id; }, kTimeout_ms));
+    ASSERT_TRUE(
+        QTest::qWaitFor([&] { return m_window->reportView()->hasDocument(); }, kTimeout_ms));
   }
 
   // Triggers the Report view's export and answers the save dialog with `path`.
@@ -86,10 +150,9 @@ class ReportExportTest : public ::testing::Test {
     QObject::connect(&poll, &QTimer::timeout, [&] {
       auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
       if (!dialog || dialog->objectName() != QStringLiteral("reportExportDialog")) return;
-      if (proposed && !dialog->selectedFiles().isEmpty())
+      if (proposed && proposed->isEmpty() && !dialog->selectedFiles().isEmpty())
         *proposed = QFileInfo(dialog->selectedFiles().constFirst()).fileName();
-      dialog->selectFile(path);
-      QMetaObject::invokeMethod(dialog, "accept", Qt::QueuedConnection);
+      if (!typeAndAccept(dialog, path)) return;  // again on the next tick
       answered = true;
       poll.stop();
     });
@@ -117,11 +180,16 @@ class ReportExportTest : public ::testing::Test {
     return std::nullopt;
   }
 
+  static QTemporaryDir* s_demoDir;
+  static std::string s_demoFailure;
   QTemporaryDir m_dir;
   QString m_dbPath;
   std::unique_ptr<ui::MainWindow> m_window;
   std::unique_ptr<SessionController> m_controller;
 };
+
+QTemporaryDir* ReportExportTest::s_demoDir = nullptr;
+std::string ReportExportTest::s_demoFailure;
 
 TEST_F(ReportExportTest, ThePdfExportedFromTheReportViewCarriesTheStoredResult) {
   if (QStandardPaths::findExecutable(QStringLiteral("pdftotext")).isEmpty())
@@ -302,14 +370,10 @@ TEST_F(ReportExportTest, TheOpenSimModelExportedFromTheSessionMenuIsWrittenAndAu
     auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
     if (!dialog) return;
     if (!opened && dialog->objectName() == QStringLiteral("osimModelDialog")) {
-      dialog->selectFile(model);
-      QMetaObject::invokeMethod(dialog, "accept", Qt::QueuedConnection);
-      opened = true;
+      opened = typeAndAccept(dialog, model);
     } else if (opened && !saved && dialog->objectName() == QStringLiteral("reportExportDialog")) {
-      dialog->selectFile(path);
-      QMetaObject::invokeMethod(dialog, "accept", Qt::QueuedConnection);
-      saved = true;
-      poll.stop();
+      saved = typeAndAccept(dialog, path);
+      if (saved) poll.stop();
     }
   });
   poll.start();
