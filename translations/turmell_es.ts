@@ -746,6 +746,10 @@
         <source>IMU fault (see the IMU check)</source>
         <translation>fallo de las IMU (vea la comprobación de las IMU)</translation>
     </message>
+    <message>
+        <source>The poses of %1 samples combine the wires with the IMUs&apos; rotation.</source>
+        <translation>Las poses de %1 muestras combinan los cables con la rotación de las IMU.</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

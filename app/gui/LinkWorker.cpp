@@ -12,8 +12,7 @@
 #include "turmell/analysis/Simulator.h"
 #include "turmell/analysis/TrialQuality.h"
 #include "turmell/analysis/TwoAxisModel.h"
-#include "turmell/device/SlipReframe.h"
-#include "turmell/device/WireRepair.h"
+#include "turmell/device/AnalysisUse.h"
 #include "turmell/geometry/Units.h"
 #include "turmell/session/DeviceCalibration.h"
 #include "turmell/session/SampleRecords.h"
@@ -25,8 +24,11 @@ namespace {
 constexpr double kHighResidual_mm = 2.0;  // a wire whose length the pose misses by more
 constexpr int kTrailSamples = 400;        // 2 s at 200 Hz
 constexpr int kTrailStep = 4;
-constexpr int kMinTrialSamples = 20;         // 0.1 s at 200 Hz
-constexpr int kLiveCheckInterval_ms = 1000;  // the IMU cross-check while recording
+constexpr int kMinTrialSamples = 20;  // 0.1 s at 200 Hz
+// The IMU cross-check while recording: every second, and never more than a tenth of the link
+// thread's time (the check re-reads the whole trial so far, so its cost grows with the trial).
+constexpr int kLiveCheckInterval_ms = 1000;
+constexpr int kLiveCheckDutyFactor = 10;
 
 ui::ImuFaultKind faultKind(device::ImuFaultKind kind) {
   switch (kind) {
@@ -444,6 +446,7 @@ void LinkWorker::startCollecting(double time_s) {
   m_samplesCollected = 0;
   m_checkSamples.clear();
   m_liveCheckClock.start();
+  m_liveCheckCost_ms = 0;
   m_collectStart_s = time_s;
   emit trialStarted(time_s);
 }
@@ -514,20 +517,19 @@ ui::ImuCheck LinkWorker::checkImus(bool whatTheAnalysisDoes) const {
   out.available = check.available;
   out.reason = check.reason;
   out.checkedSamples = check.samples;
-  // What the analysis does with the trial's samples: re-solves a named wire's samples from the
-  // six others where they fix the pose, leaves out the rest of what the check flagged.
+  // What the analysis does with the trial's samples (device/AnalysisUse.h, the function the
+  // stored trial's analysis calls): re-solves a named wire's samples from the six others where
+  // they fix the pose, turns a slipped base back, leaves out the rest of what the check flagged.
   if (whatTheAnalysisDoes) {
-    const device::WireRepair repair = device::repairNamedWire(m_profile, m_checkSamples, check);
-    out.excludedSamples = repair.leftOut;
-    out.repairedSamples = repair.repaired;
-    if (repair.repaired > 0 && repair.wire >= 0 && repair.wire < device::kSensorCount)
-      out.repairedWithout = m_profile.sensors[static_cast<std::size_t>(repair.wire)].id;
-    // A slipped base (and nothing else): turned back by the base gyro instead of left out.
-    const device::SlipReframe reframe = device::reframeBaseSlip(check);
-    if (reframe.applied) {
-      out.excludedSamples = reframe.leftOutCount;
-      out.reframedSamples = reframe.reframed;
-      out.slipRotation_deg = reframe.rotation_deg;
+    const device::AnalysisUse use =
+        device::analysisUse(m_profile, m_checkSamples, check, m_checkOptions);
+    out.excludedSamples = use.leftOut;
+    out.repairedSamples = use.repaired;
+    if (use.repaired > 0 && use.repair.wire >= 0 && use.repair.wire < device::kSensorCount)
+      out.repairedWithout = m_profile.sensors[static_cast<std::size_t>(use.repair.wire)].id;
+    if (use.reframe.applied) {
+      out.reframedSamples = use.reframed;
+      out.slipRotation_deg = use.reframe.rotation_deg;
     }
   }
   if (m_checkSamples.empty()) return out;
@@ -573,8 +575,13 @@ void LinkWorker::publish() {
   emit batch(b);
   if (m_collecting) {
     emit trialRecording(static_cast<int>(m_samplesCollected), m_lastTime_s - m_collectStart_s);
-    if (m_liveCheckClock.isValid() && m_liveCheckClock.elapsed() >= kLiveCheckInterval_ms) {
+    const qint64 interval =
+        std::max<qint64>(kLiveCheckInterval_ms, kLiveCheckDutyFactor * m_liveCheckCost_ms);
+    if (m_liveCheckClock.isValid() && m_liveCheckClock.elapsed() >= interval) {
+      QElapsedTimer cost;
+      cost.start();
       emit trialImuCheck(checkImus(false));
+      m_liveCheckCost_ms = cost.elapsed();
       m_liveCheckClock.restart();
     }
   }

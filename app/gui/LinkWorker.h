@@ -166,6 +166,7 @@ class LinkWorker : public QObject {
   std::vector<device::CrossCheckSample> m_checkSamples;
   device::CrossCheckOptions m_checkOptions;
   QElapsedTimer m_liveCheckClock;
+  qint64 m_liveCheckCost_ms = 0;  // what the last live check took
   // The IMU check of the trial so far. `whatTheAnalysisDoes`: also which samples the analysis
   // re-solves or leaves out (device::repairNamedWire), for the trial's end; the live check shows
   // the faults alone and skips that solve.

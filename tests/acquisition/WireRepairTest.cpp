@@ -18,6 +18,7 @@
 #include "turmell/acquisition/CrossCheckInput.h"
 #include "turmell/acquisition/Pipeline.h"
 #include "turmell/acquisition/SimulatedDevice.h"
+#include "turmell/device/AnalysisUse.h"
 #include "turmell/device/Conditioning.h"
 #include "turmell/device/ImuCrossCheck.h"
 #include "turmell/device/SlipReframe.h"
@@ -263,6 +264,62 @@ TEST(SlipReframe, TheBaseGyroTurnsASlippedTrialBackIntoItsStartingFrame) {
   const Trial snag = runTrial(InjectedFault::Snag, 5, TrialKind::Flexion, 7103);
   ASSERT_FALSE(snag.check.faults.empty());
   EXPECT_FALSE(device::reframeBaseSlip(snag.check).applied);
+}
+
+// How the analysis uses each sample (device::analysisUse). With the fusion on (not the default,
+// docs/device.md), every sample the check passed takes the pose the wires and the IMUs' rotation
+// give together, closer to the truth at vertex C (the worst-conditioned vertex) than the wires'
+// own, and a slip's samples are fused, then turned back; by default the wires' poses are kept as
+// they are.
+TEST(AnalysisUse, TheSamplesTheCheckPassedTakeTheFusedPose) {
+  device::CrossCheckOptions fuse;
+  fuse.fuseImuRotation = true;
+  const device::CrossCheckOptions wiresOnly;  // the default
+  for (const TrialKind kind : {TrialKind::Flexion, TrialKind::Inversion}) {
+    SCOPED_TRACE(trialKindName(kind));
+    const Trial t =
+        runTrial(InjectedFault::None, 0, kind, kind == TrialKind::Flexion ? 7201 : 7202);
+    ASSERT_TRUE(t.check.clean()) << t.check.reason.toStdString();
+    const device::AnalysisUse fused = device::analysisUse(t.profile, t.samples, t.check, fuse);
+    const device::AnalysisUse plain = device::analysisUse(t.profile, t.samples, t.check, wiresOnly);
+    int checked = 0;
+    for (const device::SampleCheck& c : t.check.perSample) checked += c.checked && !c.flagged;
+    EXPECT_EQ(fused.fused, checked);
+    EXPECT_EQ(fused.leftOut, 0);
+    EXPECT_EQ(plain.fused, 0);
+    EXPECT_EQ(plain.used, static_cast<int>(t.samples.size()));
+    const Eigen::Vector3d C = t.profile.platform_platform.C;
+    double wire2 = 0.0, fused2 = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < t.samples.size(); ++i) {
+      ASSERT_TRUE(plain.T_base_platform[i].isApprox(t.samples[i].T_base_platform));
+      if (fused.use[i] != device::SampleUse::Fused) continue;
+      const Eigen::Vector3d truth = t.truth[i] * C;
+      wire2 += (t.samples[i].T_base_platform * C - truth).squaredNorm();
+      fused2 += (fused.T_base_platform[i] * C - truth).squaredNorm();
+      ++n;
+    }
+    ASSERT_GT(n, 0);
+    const double wire = std::sqrt(wire2 / n), withImu = std::sqrt(fused2 / n);
+    std::printf("%s: vertex C RMS %.3f mm from the wires, %.3f mm fused (%d samples)\n",
+                trialKindName(kind), wire, withImu, n);
+    EXPECT_LT(withImu, 0.85 * wire);
+  }
+  const Trial slip = runTrial(InjectedFault::BaseSlip, 0, TrialKind::Flexion, 7203);
+  const device::AnalysisUse u = device::analysisUse(slip.profile, slip.samples, slip.check, fuse);
+  ASSERT_TRUE(u.reframe.applied) << u.reframe.reason.toStdString();
+  EXPECT_EQ(u.reframed + u.leftOut, static_cast<int>(slip.samples.size()));
+  EXPECT_GT(u.fused, u.reframed - 20);
+  for (std::size_t i = 0; i < slip.samples.size(); ++i) {
+    if (u.use[i] == device::SampleUse::LeftOut) {
+      EXPECT_FALSE(u.slipProgress[i]);
+      continue;
+    }
+    ASSERT_TRUE(u.slipProgress[i]);
+    if (u.use[i] != device::SampleUse::Fused) continue;
+    const Eigen::Matrix3d R = u.reframe.R_start_base[i] * slip.check.perSample[i].T_fused.linear();
+    ASSERT_TRUE(u.T_base_platform[i].linear().isApprox(R));
+  }
 }
 
 }  // namespace

@@ -31,26 +31,6 @@
 namespace turmell::session {
 namespace {
 
-double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::acos(std::clamp(std::abs(a.normalized().dot(b.normalized())), 0.0, 1.0)) * 180.0 /
-         std::numbers::pi;
-}
-
-// Direction errors (TC, ST) in degrees of a fit against the simulated left ankle's axes at the
-// neutral pose (base frame).
-struct AxisErrors {
-  double tc = NAN;
-  double st = NAN;
-};
-
-AxisErrors axisErrors(const analysis::FitResult& fit) {
-  acquisition::SimulatorOptions truth;
-  truth.leftAnkle = DemoOptions{}.side == storage::Side::Left;
-  const acquisition::SimulatedDevice device{truth};
-  return {angle_deg(fit.tc.line.direction, device.tcAxis_base().direction),
-          angle_deg(fit.st.line.direction, device.stAxis_base(0.0).direction)};
-}
-
 const TrialImuSummary* faultedTrial(const std::vector<TrialImuSummary>& checks) {
   for (const TrialImuSummary& c : checks)
     if (!c.faults.empty()) return &c;
@@ -196,12 +176,6 @@ TEST(ImuExclusion, ATrialWithoutImuDataIsUsedWholeAndSaysSo) {
 
 // TURMELL_IMU_SESSION_SEEDS=N runs the documented study over N seeds (docs/device.md).
 constexpr const char* kSeedsVariable = "TURMELL_IMU_SESSION_SEEDS";
-
-double rms(const std::vector<double>& v) {
-  double sum = 0.0;
-  for (const double x : v) sum += x * x;
-  return v.empty() ? NAN : std::sqrt(sum / static_cast<double>(v.size()));
-}
 
 // The Done-when target: a session with a flagged fault, after exclusion, has axis direction
 // errors within 1.5× of the clean session's. One seed's clean error is a random draw that can

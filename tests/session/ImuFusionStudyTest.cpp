@@ -17,11 +17,14 @@
 #include <numbers>
 #include <vector>
 
+#include "FaultedSession.h"
+#include "StudySize.h"
 #include "turmell/acquisition/CrossCheckInput.h"
 #include "turmell/acquisition/Pipeline.h"
 #include "turmell/acquisition/SimulatedDevice.h"
 #include "turmell/device/ImuCrossCheck.h"
 #include "turmell/device/PoseEstimator.h"
+#include "turmell/session/SessionAnalysis.h"
 
 namespace turmell::acquisition {
 namespace {
@@ -140,3 +143,69 @@ TEST(ImuFusionStudy, PoseErrorAtVertexCWithAndWithoutTheImuRotation) {
 
 }  // namespace
 }  // namespace turmell::acquisition
+
+namespace turmell::session {
+namespace {
+
+// The axes with and without the IMUs' rotation fused into the poses (device/AnalysisUse.h): the
+// same stored clean demo sessions (seeds 11 on, as ImuExclusion's study) analysed both ways
+// through the real data path. TURMELL_IMU_SESSION_SEEDS=N runs N seeds (docs/device.md,
+// "Fusing the IMU rotation into the pose": over 6 seeds the fusion halves the model residual
+// and the axes' 95 % intervals but not their errors, so it is not the default). Asserted: the
+// default fuses nothing, ApplyAndFuse fuses every sample the check passed, and the fused poses
+// fit the model more closely with narrower intervals (what makes the fusion misleading when the
+// errors stay as they are).
+TEST(ImuFusionStudy, AxisErrorWithAndWithoutTheFusedRotation) {
+  const int seeds = test::studySize("TURMELL_IMU_SESSION_SEEDS", 2);
+  std::vector<double> tc, st, wiresTc, wiresSt, rmsFused, rmsWires, ciRatio;
+  for (int i = 0; i < seeds; ++i) {
+    const std::uint64_t seed = 11 + static_cast<std::uint64_t>(i);
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    FaultedSession s(seed, acquisition::InjectedFault::None);
+    ASSERT_TRUE(s.demo.ok()) << s.demo.error.toStdString();
+    for (const TrialImuSummary& c : s.demo.analysisImuChecks) EXPECT_EQ(c.fusedSamples, 0);
+    // Every sample the check passes is fused (a clean trial's lone false alarm, if any, keeps
+    // the wires' pose).
+    const SessionInput fusing =
+        readSessionInput(*s.records, s.demo.sessionId, ImuExclusion::ApplyAndFuse);
+    ASSERT_TRUE(fusing.ok());
+    int fused = 0, ok = 0;
+    for (const TrialImuSummary& c : fusing.imuChecks) {
+      EXPECT_TRUE(c.checked) << c.reason.toStdString();
+      fused += c.fusedSamples;
+      ok += c.okPoses;
+    }
+    EXPECT_GE(fused, ok - 5);
+    const AnalysisOutcome withImu =
+        analyseSession(*s.records, s.demo.sessionId, {}, false, ImuExclusion::ApplyAndFuse);
+    ASSERT_TRUE(withImu.ok()) << withImu.error.toStdString();
+    const analysis::FitResult& fit = withImu.fit;
+    const analysis::FitResult& wires = s.demo.fit;
+    const AxisErrors f = axisErrors(fit);
+    const AxisErrors w = axisErrors(wires);
+    tc.push_back(f.tc);
+    st.push_back(f.st);
+    wiresTc.push_back(w.tc);
+    wiresSt.push_back(w.st);
+    rmsFused.push_back(fit.rms_mm);
+    rmsWires.push_back(wires.rms_mm);
+    ciRatio.push_back(fit.tc.directionCi95_deg / wires.tc.directionCi95_deg);
+    ciRatio.push_back(fit.st.directionCi95_deg / wires.st.directionCi95_deg);
+    std::printf(
+        "seed %llu: fused %d of %d samples; TC %.3f (95%% %.3f) ST %.3f (95%% %.3f) deg, model "
+        "RMS %.3f mm; wires only TC %.3f (95%% %.3f) ST %.3f (95%% %.3f) deg, model RMS %.3f mm\n",
+        static_cast<unsigned long long>(seed), fused, ok, f.tc, fit.tc.directionCi95_deg, f.st,
+        fit.st.directionCi95_deg, fit.rms_mm, w.tc, wires.tc.directionCi95_deg, w.st,
+        wires.st.directionCi95_deg, wires.rms_mm);
+  }
+  std::printf(
+      "RMS over %d seeds: fused TC %.3f ST %.3f deg; wires only TC %.3f ST %.3f deg (fused/wires "
+      "%.2f, %.2f)\n",
+      seeds, rms(tc), rms(st), rms(wiresTc), rms(wiresSt), rms(tc) / rms(wiresTc),
+      rms(st) / rms(wiresSt));
+  EXPECT_LT(rms(rmsFused), 0.7 * rms(rmsWires));
+  for (const double r : ciRatio) EXPECT_LT(r, 0.7);
+}
+
+}  // namespace
+}  // namespace turmell::session

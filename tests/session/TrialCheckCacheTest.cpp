@@ -35,6 +35,11 @@ void expectSameCheck(const StoredTrialCheck& a, const StoredTrialCheck& b) {
   EXPECT_EQ(device::toJson(a.profile), device::toJson(b.profile));
   EXPECT_EQ(a.repairedWithout, b.repairedWithout);
   EXPECT_EQ(a.repairedPoses.size(), b.repairedPoses.size());
+  ASSERT_EQ(a.fusedPoses.size(), b.fusedPoses.size());
+  for (std::size_t i = 0; i < a.fusedPoses.size(); ++i) {
+    EXPECT_EQ(a.fusedPoses[i].deviceSequence, b.fusedPoses[i].deviceSequence);
+    EXPECT_EQ(a.fusedPoses[i].C_mm, b.fusedPoses[i].C_mm);
+  }
 }
 
 TEST(TrialCheckCache, ATrialReadAgainGivesTheCheckAFreshComputationGives) {
@@ -104,6 +109,16 @@ TEST(TrialCheckCache, OtherOptionsAreCheckedWithThoseOptions) {
   EXPECT_FALSE(tooShort.available);
   EXPECT_FALSE(tooShort.reason.isEmpty());
   EXPECT_TRUE(checkStoredTrial(*s.records, trial).available);
+  // With the fusion: the same verdict and a fused pose per sample, and none for the defaults
+  // from the check made with it.
+  EXPECT_TRUE(usual.fusedPoses.empty());
+  device::CrossCheckOptions fusing;
+  fusing.fuseImuRotation = true;
+  const StoredTrialCheck fused = checkStoredTrial(*s.records, trial, fusing);
+  ASSERT_TRUE(fused.available);
+  EXPECT_EQ(fused.flaggedSamples, usual.flaggedSamples);
+  EXPECT_GT(fused.fusedPoses.size(), static_cast<std::size_t>(fused.samples - 5));
+  EXPECT_TRUE(checkStoredTrial(*s.records, trial).fusedPoses.empty());
 }
 
 }  // namespace

@@ -11,6 +11,7 @@ target_sources(turmell_core PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/device/ImuCrossCheck.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/device/WireRepair.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/device/SlipReframe.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/device/AnalysisUse.h
   DeviceLog.h
   DeviceLog.cpp
   DeviceProfile.cpp
@@ -24,7 +25,8 @@ target_sources(turmell_core PRIVATE
   ImuOrientation.cpp
   ImuCrossCheck.cpp
   WireRepair.cpp
-  SlipReframe.cpp)
+  SlipReframe.cpp
+  AnalysisUse.cpp)
 
 # The prototype's profile travels inside the library (:/devices/prototype.json), so that the app
 # and the CLI work without any file.

@@ -233,6 +233,7 @@ ImuCrossCheck crossCheckTrial(const DeviceProfile& profile,
     struct Fit {
       double cost = 0.0;
       double bias_mm = 0.0;
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     };
     // The EWMA starts at the trial's first sample (the device primes it with one raw reading):
     // after n updates the variance factor is (1−α)^2n + α/(2−α)·(1 − (1−α)^2n).
@@ -263,6 +264,7 @@ ImuCrossCheck crossCheckTrial(const DeviceProfile& profile,
         y.tail<3>() = logSO3(Rimu * T.linear().transpose()) / sz;
         result.cost = y.squaredNorm();
         result.bias_mm = b;
+        result.T = T;
         if (iteration == kGaussNewtonIterations) break;
         // Fixed-size normal equations (6 or 7 unknowns): this runs for every sample of every
         // stored trial the analysis reads, so no heap matrix per step.
@@ -282,6 +284,7 @@ ImuCrossCheck crossCheckTrial(const DeviceProfile& profile,
     };
     const Fit none = fit(-1);
     c.statistic = none.cost;
+    c.T_fused = none.T;
     c.flagged = c.statistic > out.wireThreshold;
     if (!std::isfinite(c.statistic)) {
       c.checked = false;

@@ -222,16 +222,20 @@ std::optional<ReportData> loadReportData(storage::ClinicalRecords& records, qint
     model.neutral = *neutralMean;
     d.model = model;
     for (TrialReport& t : d.trials) {
-      // A trial the fit used otherwise than stored (a wire re-solved, a slip turned back, samples
-      // left out): its angles and model residual from the poses as the fit saw them.
-      const bool changed =
-          t.usedInFit && t.imuCheck && t.imuCheck->checked && !t.imuCheck->faults.empty();
+      // A trial the fit used otherwise than stored (the IMUs' rotation fused, a wire re-solved, a
+      // slip turned back, samples left out): its angles and model residual from the poses as the
+      // fit saw them (with the IMUs' rotation fused only if the stored result's were).
+      const bool fused = t.imuCheck && t.imuCheck->fusedSamples > 0;
+      const bool changed = t.usedInFit && t.imuCheck && t.imuCheck->checked &&
+                           (!t.imuCheck->faults.empty() || fused);
       if (!changed) {
         solveAngles(model, t);
         continue;
       }
       session::TrialImuSummary used;
-      std::vector<storage::PoseRecord> poses = session::usedTrialPoses(records, t.trial.id, &used);
+      std::vector<storage::PoseRecord> poses = session::usedTrialPoses(
+          records, t.trial.id, records.samples(t.trial.id), t.poses, &used,
+          fused ? session::ImuExclusion::ApplyAndFuse : session::ImuExclusion::Apply);
       used.slipOffset_mm = t.imuCheck->slipOffset_mm;
       std::map<qint64, kinematics::PlatformPoints> fitted;
       for (const storage::PoseRecord& p : session::fittedTrialPoses(std::move(poses), used))

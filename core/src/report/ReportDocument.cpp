@@ -266,10 +266,12 @@ QString imuCheckLine(const ReportText& t, const ReportData& d) {
   int excluded = 0;
   int repaired = 0;
   int reframed = 0;
+  int fused = 0;
   int n = 0;
   for (const TrialReport& tr : d.trials) {
     ++n;
     if (!tr.imuCheck) continue;
+    fused += tr.usedInFit ? tr.imuCheck->fusedSamples : 0;
     excluded += tr.imuCheck->excludedSamples;
     repaired += tr.imuCheck->repairedSamples;
     reframed += tr.imuCheck->reframedSamples;
@@ -296,6 +298,12 @@ QString imuCheckLine(const ReportText& t, const ReportData& d) {
     line = t(QT_TRANSLATE_NOOP("Report", "IMU check: %1; %2."))
                .arg(faulted.join(QStringLiteral("; ")), parts.join(QStringLiteral(", ")));
   }
+  if (fused > 0)
+    line += QLatin1Char(' ') +
+            t(QT_TRANSLATE_NOOP("Report",
+                                "The poses of %1 samples combine the wires with the IMUs' "
+                                "rotation."))
+                .arg(fused);
   if (!unchecked.isEmpty())
     line += QLatin1Char(' ') +
             t(QT_TRANSLATE_NOOP("Report", "Not checked by the IMUs and used whole: trials %1."))

@@ -119,9 +119,9 @@ SessionInput readSessionInput(storage::ClinicalRecords& records, qint64 sessionI
     for (std::size_t k = 0; k < used.size(); ++k) {
       const storage::PoseRecord& p = used[k];
       in.poses.push_back(analysis::makePose(kind, p.A_mm, p.B_mm, p.C_mm));
-      if (k < summary.slipProgress.size() && summary.slipProgress[k] >= -0.5) {
+      if (k < summary.slipProgress.size() && summary.slipProgress[k]) {
         in.poses.back().offsetGroup = group;
-        in.poses.back().offsetScale = summary.slipProgress[k];
+        in.poses.back().offsetScale = *summary.slipProgress[k];
       }
     }
     if (!summary.checked)
@@ -137,50 +137,63 @@ SessionInput readSessionInput(storage::ClinicalRecords& records, qint64 sessionI
 
 std::vector<storage::PoseRecord> usedTrialPoses(storage::ClinicalRecords& records, qint64 trialId,
                                                 TrialImuSummary* summary, ImuExclusion imu) {
-  std::vector<storage::PoseRecord> poses = records.poses(trialId);
-  const StoredTrialCheck check =
-      checkStoredTrial(records, trialId, records.samples(trialId), poses);
+  return usedTrialPoses(records, trialId, records.samples(trialId), records.poses(trialId), summary,
+                        imu);
+}
+
+std::vector<storage::PoseRecord> usedTrialPoses(storage::ClinicalRecords& records, qint64 trialId,
+                                                const std::vector<storage::RawSample>& samples,
+                                                std::vector<storage::PoseRecord> poses,
+                                                TrialImuSummary* summary, ImuExclusion imu) {
+  device::CrossCheckOptions options;
+  options.fuseImuRotation = imu == ImuExclusion::ApplyAndFuse;
+  const StoredTrialCheck check = checkStoredTrial(records, trialId, samples, poses, options);
+  const bool apply = imu != ImuExclusion::Ignore;
   TrialImuSummary s;
   s.trialId = trialId;
   s.checked = check.available;
   s.reason = check.reason;
   s.faults = check.storedFaults;
-  if (imu == ImuExclusion::Apply) s.repairRefused = check.repairRefused;
+  if (apply) s.repairRefused = check.repairRefused;
   std::erase_if(poses, [&](const storage::PoseRecord& p) {
     if (!isUsedPose(p)) return true;
     ++s.okPoses;
-    if (imu == ImuExclusion::Apply && check.excludes(p)) {
+    if (apply && check.excludes(p)) {
       ++s.excludedSamples;
       return true;
     }
     return false;
   });
-  if (imu == ImuExclusion::Apply) {
-    for (storage::PoseRecord& p : poses) {
-      const StoredTrialCheck::RepairedPose* r = check.repairOf(p);
-      if (!r) continue;
-      p.A_mm = r->A_mm;
-      p.B_mm = r->B_mm;
-      p.C_mm = r->C_mm;
+  if (!apply) {
+    if (summary) *summary = std::move(s);
+    return poses;
+  }
+  const auto place = [](storage::PoseRecord& p, const auto& v) {
+    p.A_mm = v.A_mm;
+    p.B_mm = v.B_mm;
+    p.C_mm = v.C_mm;
+  };
+  if (!check.reframedPoses.empty()) {
+    s.slipRotation_deg = check.slipRotation_deg;
+    s.slipProgress.assign(poses.size(), std::nullopt);
+  }
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    storage::PoseRecord& p = poses[k];
+    if (const StoredTrialCheck::RepairedPose* r = check.repairOf(p)) {
+      place(p, *r);
       ++s.repairedSamples;
-    }
-    if (s.repairedSamples > 0) s.repairedWithout = check.repairedWithoutId;
-    s.reframeRefused = check.reframeRefused;
-    if (!check.reframedPoses.empty()) {
-      s.slipRotation_deg = check.slipRotation_deg;
-      s.slipProgress.assign(poses.size(), -1.0);
-      for (std::size_t k = 0; k < poses.size(); ++k) {
-        storage::PoseRecord& p = poses[k];
-        const StoredTrialCheck::ReframedPose* r = check.reframeOf(p);
-        if (!r) continue;
-        p.A_mm = r->A_mm;
-        p.B_mm = r->B_mm;
-        p.C_mm = r->C_mm;
-        s.slipProgress[k] = r->progress;
-        ++s.reframedSamples;
-      }
+    } else if (const StoredTrialCheck::FusedPose* f = check.fusionOf(p)) {
+      place(p, *f);
+      ++s.fusedSamples;
+    } else if (const StoredTrialCheck::ReframedPose* t = check.reframeOf(p)) {
+      place(p, *t);
+      s.slipProgress[k] = t->progress;
+      ++s.reframedSamples;
+      s.fusedSamples += t->fused ? 1 : 0;
     }
   }
+  if (s.repairedSamples > 0) s.repairedWithout = check.repairedWithoutId;
+  s.reframeRefused = check.reframeRefused;
   if (summary) *summary = std::move(s);
   return poses;
 }
@@ -189,8 +202,8 @@ std::vector<storage::PoseRecord> fittedTrialPoses(std::vector<storage::PoseRecor
                                                   const TrialImuSummary& summary) {
   if (!summary.slipOffset_mm || summary.slipProgress.size() != used.size()) return used;
   for (std::size_t k = 0; k < used.size(); ++k) {
-    if (summary.slipProgress[k] < -0.5) continue;
-    const Eigen::Vector3d shift = summary.slipProgress[k] * *summary.slipOffset_mm;
+    if (!summary.slipProgress[k]) continue;
+    const Eigen::Vector3d shift = *summary.slipProgress[k] * *summary.slipOffset_mm;
     used[k].A_mm += shift;
     used[k].B_mm += shift;
     used[k].C_mm += shift;
@@ -227,6 +240,7 @@ QJsonObject imuCheckToJson(const std::vector<TrialImuSummary>& checks) {
   int excluded = 0;
   int repaired = 0;
   int reframed = 0;
+  int fused = 0;
   int unchecked = 0;
   for (const TrialImuSummary& c : checks) {
     QJsonArray faults;
@@ -247,7 +261,8 @@ QJsonObject imuCheckToJson(const std::vector<TrialImuSummary>& checks) {
                                                            : QJsonValue(c.repairedWithout)},
                   {QStringLiteral("repair_refused"), c.repairRefused},
                   {QStringLiteral("reframed_samples"), c.reframedSamples},
-                  {QStringLiteral("slip_rotation_deg"), c.slipRotation_deg}};
+                  {QStringLiteral("slip_rotation_deg"), c.slipRotation_deg},
+                  {QStringLiteral("fused_samples"), c.fusedSamples}};
     if (c.slipOffset_mm)
       t.insert(QStringLiteral("slip_offset_mm"),
                QJsonArray{c.slipOffset_mm->x(), c.slipOffset_mm->y(), c.slipOffset_mm->z()});
@@ -257,12 +272,14 @@ QJsonObject imuCheckToJson(const std::vector<TrialImuSummary>& checks) {
     excluded += c.excludedSamples;
     repaired += c.repairedSamples;
     reframed += c.reframedSamples;
+    fused += c.fusedSamples;
     unchecked += c.checked ? 0 : 1;
   }
   return {{QStringLiteral("trials"), trials},
           {QStringLiteral("excluded_samples"), excluded},
           {QStringLiteral("repaired_samples"), repaired},
           {QStringLiteral("reframed_samples"), reframed},
+          {QStringLiteral("fused_samples"), fused},
           {QStringLiteral("unchecked_trials"), unchecked}};
 }
 
@@ -281,6 +298,7 @@ std::vector<TrialImuSummary> imuCheckFromJson(const QJsonObject& imuCheck) {
     s.repairedWithout = t.value(QLatin1String("repaired_without")).toString();
     s.repairRefused = t.value(QLatin1String("repair_refused")).toInt();
     s.reframedSamples = t.value(QLatin1String("reframed_samples")).toInt();
+    s.fusedSamples = t.value(QLatin1String("fused_samples")).toInt();
     s.slipRotation_deg = t.value(QLatin1String("slip_rotation_deg")).toDouble();
     s.reframeRefused = t.value(QLatin1String("reframe_refused")).toString();
     if (const QJsonArray o = t.value(QLatin1String("slip_offset_mm")).toArray(); o.size() == 3)

@@ -11,9 +11,8 @@
 #include <type_traits>
 
 #include "turmell/acquisition/SimulatedDevice.h"
+#include "turmell/device/AnalysisUse.h"
 #include "turmell/device/PoseEstimator.h"
-#include "turmell/device/SlipReframe.h"
-#include "turmell/device/WireRepair.h"
 #include "turmell/protocol/Decoder.h"
 #include "turmell/session/DeviceCalibration.h"
 
@@ -62,6 +61,11 @@ const Entry* bySequence(const std::vector<Entry>& sorted, const storage::PoseRec
 const StoredTrialCheck::RepairedPose* StoredTrialCheck::repairOf(
     const storage::PoseRecord& pose) const {
   return bySequence(repairedPoses, pose);
+}
+
+const StoredTrialCheck::FusedPose* StoredTrialCheck::fusionOf(
+    const storage::PoseRecord& pose) const {
+  return bySequence(fusedPoses, pose);
 }
 
 const StoredTrialCheck::ReframedPose* StoredTrialCheck::reframeOf(
@@ -305,56 +309,45 @@ StoredTrialCheck computeCheck(const CheckSetup& setup, const std::vector<storage
     s.last_s = secondsOf(f.lastSample);
     out.storedFaults.push_back(s);
   }
-  // What the fit uses: device::excludedSamples, with a named wire fault's poses re-solved from
-  // the six other wires where they fix the pose (device/WireRepair.h).
-  const device::WireRepair repair = device::repairNamedWire(out.profile, samples, check);
-  for (std::size_t i = 0; i < repair.use.size() && i < raw.size(); ++i) {
-    if (repair.use[i] == device::SampleUse::LeftOut) {
-      out.excludedSequences.push_back(raw[i].deviceSequence);
-    } else if (repair.use[i] == device::SampleUse::Repaired) {
-      const kinematics::PlatformPoints v = out.profile.verticesAt(repair.T_base_platform[i]);
-      out.repairedPoses.push_back({raw[i].deviceSequence, v.A, v.B, v.C});
-    }
-  }
-  std::sort(out.excludedSequences.begin(), out.excludedSequences.end());
-  std::sort(out.repairedPoses.begin(), out.repairedPoses.end(),
-            [](const StoredTrialCheck::RepairedPose& a, const StoredTrialCheck::RepairedPose& b) {
-              return a.deviceSequence < b.deviceSequence;
-            });
-  out.repairRefused = repair.illConditioned;
-  if (repair.wire >= 0) {
-    out.repairedWithout = repair.wire;
-    out.repairedWithoutId = out.profile.sensors[static_cast<std::size_t>(repair.wire)].id;
-  }
-  // A base slip (and nothing else) re-expressed in the start's base frame instead of left out;
-  // the samples the wire test flagged stay out.
-  const device::SlipReframe reframe = device::reframeBaseSlip(check);
-  if (!reframe.applied) {
-    bool slip = false;
-    for (const device::ImuFault& f : check.faults)
-      slip = slip || f.kind == device::ImuFaultKind::BaseSlip;
-    if (slip) out.reframeRefused = reframe.reason;
-    return out;
-  }
-  out.excludedSequences.clear();
-  out.slipRotation_deg = reframe.rotation_deg;
-  for (std::size_t i = 0; i < raw.size() && i < reframe.leftOut.size(); ++i) {
+  // What the fit uses (device/AnalysisUse.h), by device sequence.
+  const device::AnalysisUse use = device::analysisUse(out.profile, samples, check, options);
+  for (std::size_t i = 0; i < use.use.size() && i < raw.size(); ++i) {
     const qint64 sequence = raw[i].deviceSequence;
-    if (reframe.leftOut[i]) {
+    if (use.use[i] == device::SampleUse::LeftOut) {
       out.excludedSequences.push_back(sequence);
       continue;
     }
-    const auto p = poseOf.find(sequence);
-    if (p == poseOf.end()) continue;
-    const Eigen::Matrix3d& R = reframe.R_start_base[i];
-    out.reframedPoses.push_back({sequence, R * p->second->A_mm, R * p->second->B_mm,
-                                 R * p->second->C_mm, reframe.progress[i]});
+    if (!poseOf.contains(sequence)) continue;
+    const kinematics::PlatformPoints v = out.profile.verticesAt(use.T_base_platform[i]);
+    if (use.slipProgress[i]) {
+      out.reframedPoses.push_back(
+          {sequence, v.A, v.B, v.C, *use.slipProgress[i], use.use[i] == device::SampleUse::Fused});
+    } else if (use.use[i] == device::SampleUse::Repaired) {
+      out.repairedPoses.push_back({sequence, v.A, v.B, v.C});
+    } else if (use.use[i] == device::SampleUse::Fused) {
+      out.fusedPoses.push_back({sequence, v.A, v.B, v.C});
+    }
   }
+  // Device sequences increase within a trial, but a stored trial is not trusted to be sorted.
+  const auto bySequenceOrder = [](const auto& a, const auto& b) {
+    return a.deviceSequence < b.deviceSequence;
+  };
   std::sort(out.excludedSequences.begin(), out.excludedSequences.end());
-  std::sort(out.reframedPoses.begin(), out.reframedPoses.end(),
-            [](const StoredTrialCheck::ReframedPose& a, const StoredTrialCheck::ReframedPose& b) {
-              return a.deviceSequence < b.deviceSequence;
-            });
+  std::sort(out.repairedPoses.begin(), out.repairedPoses.end(), bySequenceOrder);
+  std::sort(out.fusedPoses.begin(), out.fusedPoses.end(), bySequenceOrder);
+  std::sort(out.reframedPoses.begin(), out.reframedPoses.end(), bySequenceOrder);
+  out.repairRefused = use.repair.illConditioned;
+  if (use.repair.wire >= 0) {
+    out.repairedWithout = use.repair.wire;
+    out.repairedWithoutId = out.profile.sensors[static_cast<std::size_t>(use.repair.wire)].id;
+  }
+  if (use.reframe.applied) {
+    out.slipRotation_deg = use.reframe.rotation_deg;
+  } else if (std::any_of(check.faults.begin(), check.faults.end(), [](const device::ImuFault& f) {
+               return f.kind == device::ImuFaultKind::BaseSlip;
+             })) {
+    out.reframeRefused = use.reframe.reason;
+  }
   return out;
 }
 

@@ -75,6 +75,12 @@ struct CrossCheckOptions {
   double falseAlarmPerTrial = 0.01;
   int minRunSamples = 5;
   double minTrial_s = 1.0;  // shorter trials are not checked
+  // Not read by crossCheckTrial: whether the analysis of the checked trial (device/
+  // AnalysisUse.h) uses SampleCheck::T_fused for the samples the check passed. Off: measured,
+  // it halves the axes' stated intervals without making them more accurate (docs/device.md,
+  // "Fusing the IMU rotation into the pose"). Here so that everything that decides a stored
+  // trial's poses is one value (session/TrialImuCheck.h keys its cache on it).
+  bool fuseImuRotation = false;
 
   bool operator==(const CrossCheckOptions&) const = default;
 };
@@ -92,6 +98,9 @@ struct SampleCheck {
   double wireBaseRotation_deg = 0.0;  // |Log(R2 · R̂ᵀ)|, the base rotation the wires imply
   bool flagged = false;               // statistic above the wire threshold
   bool baseMoved = false;             // baseStatistic above the base threshold
+  // The pose that explains the seven lengths and the IMUs' rotation together: the minimum of
+  // the weighted system above without a wire bias (base frame, mm), where checked.
+  Eigen::Isometry3d T_fused = Eigen::Isometry3d::Identity();
 };
 
 struct ImuCrossCheck {

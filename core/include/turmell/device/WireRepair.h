@@ -37,6 +37,7 @@ enum class SampleUse : std::uint8_t {
   Used,      // its pose as solved from the seven wires
   Repaired,  // the pose solved again from the six other wires
   LeftOut,   // not used
+  Fused,     // the pose the seven wires and the IMUs' rotation give together (AnalysisUse.h)
 };
 
 struct WireRepair {

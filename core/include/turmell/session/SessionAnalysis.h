@@ -58,9 +58,13 @@ struct TrialImuSummary {
   // from analysis::FitResult::offsets_mm); none before the fit or without a re-expressed slip.
   std::optional<Eigen::Vector3d> slipOffset_mm;
   // Per pose usedTrialPoses returned, in its order: the slip's progress f of a re-expressed pose
-  // (analysis::LabelledPose::offsetScale), −1 for a pose in the base frame as stored. Empty when
-  // nothing was re-expressed. Not stored with the result.
-  std::vector<double> slipProgress;
+  // (analysis::LabelledPose::offsetScale), none for a pose in the base frame as stored. Empty
+  // when nothing was re-expressed. Not stored with the result.
+  std::vector<std::optional<double>> slipProgress;
+  // Of the ok poses, used with the IMUs' rotation fused into them (StoredTrialCheck::fusedPoses,
+  // and the fused ones among the re-expressed): none unless the analysis fuses
+  // (ImuExclusion::ApplyAndFuse).
+  int fusedSamples = 0;
 };
 
 // One line for a person about a trial's check: "IMU check clean", "not checked by the IMUs
@@ -71,7 +75,10 @@ QString describeImuCheck(const TrialImuSummary& check);
 // Whether the analysis applies the IMU cross-check (the default: re-solves the poses of a named
 // wire fault without that wire and leaves out the rest of what the check flags), or uses every
 // ok pose of the accepted trials as stored (for comparison only).
-enum class ImuExclusion : std::uint8_t { Apply, Ignore };
+// ApplyAndFuse applies the check and fuses the IMUs' rotation into the pose of every sample it
+// passed (device/AnalysisUse.h): measured, not the default (docs/device.md, "Fusing the IMU
+// rotation into the pose").
+enum class ImuExclusion : std::uint8_t { Apply, Ignore, ApplyAndFuse };
 
 // What the analysis of a session reads from the records.
 struct SessionInput {
@@ -102,6 +109,13 @@ SessionInput readSessionInput(storage::ClinicalRecords& records, qint64 sessionI
 std::vector<storage::PoseRecord> usedTrialPoses(storage::ClinicalRecords& records, qint64 trialId,
                                                 TrialImuSummary* summary = nullptr,
                                                 ImuExclusion imu = ImuExclusion::Apply);
+// The same from the trial's samples and poses already read (records.samples(trialId),
+// records.poses(trialId)), so that a reader of both does not read them twice.
+std::vector<storage::PoseRecord> usedTrialPoses(storage::ClinicalRecords& records, qint64 trialId,
+                                                const std::vector<storage::RawSample>& samples,
+                                                std::vector<storage::PoseRecord> poses,
+                                                TrialImuSummary* summary = nullptr,
+                                                ImuExclusion imu = ImuExclusion::Apply);
 
 // The vertices of the used poses where the fit saw them: usedTrialPoses' poses, with a
 // re-expressed slip's fitted translation (`summary.slipOffset_mm` times each pose's progress)
@@ -114,8 +128,9 @@ std::vector<storage::PoseRecord> fittedTrialPoses(std::vector<storage::PoseRecor
 // "checked", "reason" (when not checked), "faults": [{"kind", "sensor", "first_s", "last_s"}],
 // "excluded_samples", "repaired_samples", "repaired_without" (sensor id or null),
 // "repair_refused", "reframed_samples", "slip_rotation_deg", "slip_offset_mm" ([x, y, z], when
-// fitted), "reframe_refused" (when a slip could not be re-expressed)}], "excluded_samples": total,
-// "repaired_samples": total, "reframed_samples": total, "unchecked_trials": n}; and back (trials
+// fitted), "reframe_refused" (when a slip could not be re-expressed), "fused_samples"}],
+// "excluded_samples": total, "repaired_samples": total, "reframed_samples": total,
+// "fused_samples": total, "unchecked_trials": n}; and back (trials
 // whose entry is missing or malformed are left out; an old result without the key gives none).
 QJsonObject imuCheckToJson(const std::vector<TrialImuSummary>& checks);
 std::vector<TrialImuSummary> imuCheckFromJson(const QJsonObject& imuCheck);

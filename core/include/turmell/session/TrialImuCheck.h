@@ -59,6 +59,15 @@ struct StoredTrialCheck {
   // The re-solved pose of a stored pose, or null (no device sequence, or not re-solved).
   const RepairedPose* repairOf(const storage::PoseRecord& pose) const;
 
+  // The IMUs' rotation fused into the pose (device/AnalysisUse.h, SampleCheck::T_fused): the
+  // poses of the samples the check passed, as the seven wires and the IMUs' rotation give them
+  // together, by device sequence (ascending). Empty unless the options fuse
+  // (CrossCheckOptions::fuseImuRotation) and the check was available. A slip's fused samples are in
+  // reframedPoses instead.
+  using FusedPose = RepairedPose;
+  std::vector<FusedPose> fusedPoses;
+  const FusedPose* fusionOf(const storage::PoseRecord& pose) const;
+
   // A base slip re-expressed (device/SlipReframe.h): the poses of the trial's samples turned
   // back into the base frame of the trial's start by the base gyro's rotation, by device
   // sequence (ascending), with the slip's progress f of each: the vertices are known up to f·s,
@@ -71,6 +80,7 @@ struct StoredTrialCheck {
     Eigen::Vector3d B_mm = Eigen::Vector3d::Zero();
     Eigen::Vector3d C_mm = Eigen::Vector3d::Zero();
     double progress = 0.0;
+    bool fused = false;  // turned back from the fused pose
   };
   std::vector<ReframedPose> reframedPoses;
   double slipRotation_deg = 0.0;  // the base's largest rotation (re-expressed slips)
