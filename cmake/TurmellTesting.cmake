@@ -57,7 +57,8 @@ function(turmell_add_benchmark name)
   target_compile_definitions(${name} PRIVATE
     TURMELL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.01)
-  set_tests_properties(${name}_smoke PROPERTIES LABELS benchmark TIMEOUT 600)
+  set_tests_properties(${name}_smoke PROPERTIES LABELS benchmark TIMEOUT 600
+    ENVIRONMENT TURMELL_BENCHMARK_SMOKE=1)
   if(DEFINED TURMELL_TEST_COST_${name}_smoke)
     set_tests_properties(${name}_smoke PROPERTIES COST ${TURMELL_TEST_COST_${name}_smoke})
   endif()

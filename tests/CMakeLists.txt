@@ -9,11 +9,12 @@ add_subdirectory(support)
 # named here: the seconds it took in a full run on the 2-core machine under the sanitizers (only
 # the order matters).
 foreach(pair
-    session_tests:190 analysis_identifiability_tests:185 app_walk_tests:90 session_cli_tests:86
-    analysis_benchmarks_smoke:83 app_report_export_tests:74 reliability_cli_tests:73
-    storage_tests:71 report_tests:67 app_analysis_tests:67 app_calibration_tests:64
-    report_progress_tests:60 app_session_tests:58 report_cli_tests:53 app_tests:49
-    app_progress_tests:45 acquisition_imu_tests:60 session_imu_tests:205)
+    session_imu_tests:220 session_tests:176 session_cli_tests:126 acquisition_imu_tests:116
+    app_walk_tests:96 analysis_identifiability_tests:80 report_tests:79 storage_tests:78
+    report_progress_tests:74 app_progress_tests:73 app_session_tests:72 app_imu_check_tests:70
+    app_report_export_tests:60 app_analysis_tests:60 reliability_cli_tests:54
+    app_calibration_tests:51 session_progress_tests:49 app_tests:46 report_cli_tests:46
+    analysis_tests:43)
   string(REPLACE ":" ";" parts "${pair}")
   list(GET parts 0 test)
   list(GET parts 1 cost)

@@ -7,8 +7,11 @@ turmell_add_test(analysis_tests
     MonteCarloTest.cpp
     ManifoldTest.cpp
     TrialQualityTest.cpp
-  LIBS Turmell::core
+    PoeResidualTest.cpp
+  LIBS Turmell::core Ceres::ceres
   TIMEOUT 300)
+# PoeResidualTest checks the area's private residual (core/src/analysis/PoeResidual.h).
+target_include_directories(analysis_tests PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
 
 # Issue 8: anatomical registration (reference tip, eqs. 42–45, attachment check).
 turmell_add_test(analysis_registration_tests

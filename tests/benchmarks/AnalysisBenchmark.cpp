@@ -4,6 +4,8 @@
 // from a Release build.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+
 #include "turmell/analysis/AxisFit.h"
 #include "turmell/analysis/Manifold.h"
 #include "turmell/analysis/Simulator.h"
@@ -31,13 +33,15 @@ void BM_PoeFit(benchmark::State& state) {
   }
   state.counters["samples"] = static_cast<double>(sim.poses.size());
 }
-// 20 + 2 × 200 = 420 samples; 20 + 2 × 9990 = 20 000 samples. Second argument: covariance.
+// 20 + 2 × 200 = 420 samples; 20 + 2 × 9990 = 20 000 samples. Second argument: covariance. The
+// 20 000-sample fit is timed over 3 runs; CTest's smoke run (TURMELL_BENCHMARK_SMOKE) makes one,
+// which is enough to show it still works and saves CI half a minute under the sanitizers.
 BENCHMARK(BM_PoeFit)->Args({200, 1})->Args({200, 0})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PoeFit)
     ->Args({9990, 1})
     ->Args({9990, 0})
     ->Unit(benchmark::kMillisecond)
-    ->Iterations(3);
+    ->Iterations(std::getenv("TURMELL_BENCHMARK_SMOKE") ? 1 : 3);
 
 void BM_CircleFit(benchmark::State& state) {
   const Simulation sim = session(200);

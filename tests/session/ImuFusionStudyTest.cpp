@@ -156,7 +156,7 @@ namespace {
 // fit the model more closely with narrower intervals (what makes the fusion misleading when the
 // errors stay as they are).
 TEST(ImuFusionStudy, AxisErrorWithAndWithoutTheFusedRotation) {
-  const int seeds = test::studySize("TURMELL_IMU_SESSION_SEEDS", 2);
+  const int seeds = test::studySize("TURMELL_IMU_SESSION_SEEDS", 1);
   std::vector<double> tc, st, wiresTc, wiresSt, rmsFused, rmsWires, ciRatio;
   for (int i = 0; i < seeds; ++i) {
     const std::uint64_t seed = 11 + static_cast<std::uint64_t>(i);

@@ -15,6 +15,8 @@ target_sources(turmell_core PRIVATE
   PoeBootstrap.h
   PoeBootstrap.cpp
   PortableNormal.h
+  PoeResidual.h
+  PoeResidual.cpp
   PoeSolver.h
   PoeSolver.cpp
   ${PROJECT_SOURCE_DIR}/core/include/turmell/analysis/SolverLogging.h
