@@ -21,6 +21,7 @@
 #include "turmell/storage/ClinicalRecords.h"
 #include "turmell/storage/ContentCheck.h"
 #include "turmell/storage/Database.h"
+#include "turmell/storage/ServerRoles.h"
 
 namespace turmell::cli {
 namespace {
@@ -344,6 +345,85 @@ int runBackupOrRestore(const QStringList& arguments, bool restore) {
   return kExitOk;
 }
 
+int runGrant(const QStringList& arguments) {
+  const QString command = QStringLiteral("db grant");
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral(
+      "Sets up a clinic server (PostgreSQL) for the application's own role. Connects as the "
+      "tables' owner, which brings the schema up to this version, then gives ROLE exactly what "
+      "the application needs and nothing more: read and write the records, read the schema "
+      "version, units and secrets, append to the audit log and seal its entries; no DDL, so the "
+      "role can neither change the schema, switch off the audit triggers nor rewrite the log. "
+      "Run it after creating the role and after every upgrade; the application then connects "
+      "as ROLE. See docs/security.md, \"The clinic server\"."));
+  const QCommandLineOption database(
+      QStringLiteral("database"),
+      QStringLiteral("The owner's settings: \"postgresql:host=H port=P dbname=D user=OWNER "
+                     "password=W [schema=S]\"."),
+      QStringLiteral("DB"));
+  const QCommandLineOption role(QStringLiteral("role"),
+                                QStringLiteral("The role the application connects as (it must "
+                                               "exist, own nothing and not be a superuser)."),
+                                QStringLiteral("ROLE"));
+  const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
+  parser.addOptions({database, role, json});
+  const SignInOptions signInOptions = signInOptionSpecs();
+  parser.addOptions({signInOptions.user, signInOptions.passwordFile});
+  if (auto exit = parseOrExit(parser, arguments, command)) return *exit;
+  if (!parser.isSet(database) || !parser.isSet(role)) {
+    printError(command, QStringLiteral("--database DB and --role ROLE are required"));
+    return kExitUsage;
+  }
+  storage::DatabaseConfig config;
+  if (auto exit = databaseOption(parser, database, command, DatabaseFile::MayBeCreated, &config))
+    return *exit;
+  if (config.backend != storage::Backend::Postgres) {
+    printError(command, QStringLiteral("roles are a PostgreSQL server's; an SQLite file is "
+                                       "protected by its file permissions"));
+    return kExitUsage;
+  }
+  storage::OpenReport report;
+  auto db = storage::Database::open(config, &report);
+  if (!db) {
+    printError(command, report.message);
+    return kExitDataError;
+  }
+  if (auto exit = signIn(parser, signInOptions, *db, command, storage::Permission::Administer))
+    return *exit;
+  const storage::ServerGrantReport grant = storage::grantApplicationRole(*db, parser.value(role));
+  if (!grant.ok) {
+    printError(command, grant.message);
+    return kExitDataError;
+  }
+  if (parser.isSet(json)) {
+    printOut(
+        QJsonDocument(
+            QJsonObject{{QStringLiteral("role"), parser.value(role)},
+                        {QStringLiteral("schema_version"), db->schemaVersion()},
+                        {QStringLiteral("migrated_from"), report.foundVersion},
+                        {QStringLiteral("read_write"), QJsonArray::fromStringList(grant.readWrite)},
+                        {QStringLiteral("read_only"), QJsonArray::fromStringList(grant.readOnly)},
+                        {QStringLiteral("append_and_seal"), grant.auditLog},
+                        {QStringLiteral("sequences"), grant.sequences}})
+            .toJson(QJsonDocument::Indented));
+  } else {
+    printOut(QStringLiteral("%1: schema %2%3; role %4 may read and write %5 tables, read %6 (%7) "
+                            "and append to and seal %8; it owns nothing and may not change the "
+                            "schema\n")
+                 .arg(config.describe())
+                 .arg(db->schemaVersion())
+                 .arg(report.foundVersion > 0 && report.foundVersion < db->schemaVersion()
+                          ? QStringLiteral(" (migrated from %1)").arg(report.foundVersion)
+                          : QString())
+                 .arg(parser.value(role))
+                 .arg(grant.readWrite.size())
+                 .arg(grant.readOnly.size())
+                 .arg(grant.readOnly.join(QStringLiteral(", ")))
+                 .arg(grant.auditLog));
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int runDb(const QStringList& arguments) {
@@ -356,18 +436,20 @@ int runDb(const QStringList& arguments) {
   if (sub == QLatin1String("check")) return runCheck(rest);
   if (sub == QLatin1String("backup")) return runBackupOrRestore(rest, false);
   if (sub == QLatin1String("restore")) return runBackupOrRestore(rest, true);
+  if (sub == QLatin1String("grant")) return runGrant(rest);
   if (sub == QLatin1String("--help") || sub == QLatin1String("-h")) {
     printOut(
-        QStringLiteral("Usage: turmell-cli db check|backup|restore [options]\n"
+        QStringLiteral("Usage: turmell-cli db check|backup|restore|grant [options]\n"
                        "  check    verify integrity, schema, audit chain; list trials\n"
                        "  backup   --to FILE: online backup through SQLite's backup API\n"
-                       "  restore  --from FILE: restore a checked backup\n"));
+                       "  restore  --from FILE: restore a checked backup\n"
+                       "  grant    --role ROLE: a clinic server's least-privilege role\n"));
     return kExitOk;
   }
   printError(QStringLiteral("db"),
-             sub.isEmpty() ? QStringLiteral("no subcommand given (check, backup, restore)")
+             sub.isEmpty() ? QStringLiteral("no subcommand given (check, backup, restore, grant)")
                            : QStringLiteral("unknown subcommand \"%1\" (check, backup, "
-                                            "restore)")
+                                            "restore, grant)")
                                  .arg(sub));
   return kExitUsage;
 }

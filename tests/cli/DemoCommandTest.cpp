@@ -121,18 +121,55 @@ TEST(DemoCli, LeftThenRightSessionsInOneDatabaseEachReproducedByExportAndFit) {
                                     r.value("result").toInteger(), dir.path());
 }
 
+// As a clinic server runs it (docs/security.md, "The clinic server"): the tables' owner sets the
+// schema up with 'db grant', and everything else runs as the application's role, which owns
+// nothing: the demo session, export, fit and db check.
 TEST(DemoCli, OnPostgresqlTheResultIsReproducedByExportAndFitToo) {
   const QString settings = qEnvironmentVariable("TURMELL_TEST_PG");
-  if (settings.isEmpty()) GTEST_SKIP() << "needs TURMELL_TEST_PG (tests/storage/start-postgres.sh)";
+  const QString appSettings = qEnvironmentVariable("TURMELL_TEST_PG_APP");
+  if (settings.isEmpty() || appSettings.isEmpty())
+    GTEST_SKIP() << "needs TURMELL_TEST_PG and TURMELL_TEST_PG_APP "
+                    "(tests/storage/start-postgres.sh)";
   const QString schema = QStringLiteral("turmell_demo_cli_%1")
                              .arg(QRandomGenerator::global()->generate64() % 1000000000ULL);
-  const QString db = QStringLiteral("postgresql:%1 schema=%2").arg(settings, schema);
+  const QString owner = QStringLiteral("postgresql:%1 schema=%2").arg(settings, schema);
+  const QString db = QStringLiteral("postgresql:%1 schema=%2").arg(appSettings, schema);
+  auto appConfig = DatabaseConfig::postgres(appSettings);
+  ASSERT_TRUE(appConfig);
+  const QString role = appConfig->pgUser;
   QTemporaryDir dir;
+
+  // Before the owner has made the schema, the application's role is told who can.
+  const CliResult early = runCli({"demo", "--database", db});
+  EXPECT_EQ(early.exitCode, 1);
+  EXPECT_TRUE(early.errLine().contains("turmell-cli db grant")) << early.errLine().toStdString();
+
+  const CliResult grant = runCli({"db", "grant", "--database", owner, "--role", role, "--json"});
+  ASSERT_EQ(grant.exitCode, 0) << grant.errLine().toStdString();
+  EXPECT_EQ(grant.json().value("role").toString(), role);
+  EXPECT_EQ(grant.json().value("append_and_seal").toString(), "audit_log");
+  EXPECT_TRUE(grant.json().value("read_write").toArray().contains(QJsonValue("patients")));
+  EXPECT_TRUE(grant.json().value("read_only").toArray().contains(QJsonValue("secrets")));
+  // Granted again (after an upgrade): the same, without error.
+  EXPECT_EQ(runCli({"db", "grant", "--database", owner, "--role", role}).exitCode, 0);
+
   const CliResult demo = runCli({"demo", "--database", db, "--json"});
   EXPECT_EQ(demo.exitCode, 0) << demo.errLine().toStdString();
   if (demo.exitCode == 0)
     expectExportFitEqualsStoredResult(db, demo.json().value("session").toInteger(),
                                       demo.json().value("result").toInteger(), dir.path());
+  const CliResult check = runCli({"db", "check", "--database", db});
+  EXPECT_EQ(check.exitCode, 0) << check.errLine().toStdString();
+
+  // The owner is no application role, and an SQLite file has no roles.
+  const CliResult self = runCli(
+      {"db", "grant", "--database", owner, "--role", DatabaseConfig::postgres(settings)->pgUser});
+  EXPECT_EQ(self.exitCode, 1);
+  EXPECT_TRUE(self.errLine().contains("owns nothing")) << self.errLine().toStdString();
+  const CliResult sqlite =
+      runCli({"db", "grant", "--database", dir.filePath("a.sqlite"), "--role", role});
+  EXPECT_EQ(sqlite.exitCode, 2);
+  EXPECT_TRUE(sqlite.errLine().contains("PostgreSQL")) << sqlite.errLine().toStdString();
   {
     auto config = DatabaseConfig::postgres(settings);
     ASSERT_TRUE(config);

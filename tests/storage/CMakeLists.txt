@@ -8,7 +8,7 @@ turmell_add_test(storage_tests
   SOURCES StorageTestSupport.h DatabaseOpenTest.cpp RecordsTest.cpp AuditTest.cpp
           CaptureWriterTest.cpp CrashTest.cpp DiskFullTest.cpp BackupTest.cpp MigrationTest.cpp
           ResultsSchemaTest.cpp
-          CalibrationStorageTest.cpp ContentCheckTest.cpp AccountsTest.cpp
+          CalibrationStorageTest.cpp ContentCheckTest.cpp AccountsTest.cpp ServerRoleTest.cpp
   LIBS Turmell::core
   TIMEOUT 600)
 add_dependencies(storage_tests storage_crash_writer)

@@ -3,6 +3,7 @@
 # is not running), makes sure the test role and database exist, and prints the connection
 # settings for the storage tests as a shell assignment:
 #   eval "$(tests/storage/start-postgres.sh)"   # sets and exports TURMELL_TEST_PG
+# and TURMELL_TEST_PG_APP, the same for the application's least-privilege role.
 # Idempotent. Needs root (or the postgres user) to start the cluster. Role, password and
 # database may be overridden with TURMELL_PG_USER, TURMELL_PG_PASSWORD, TURMELL_PG_DB.
 #
@@ -18,6 +19,8 @@ set -eu
 user="${TURMELL_PG_USER:-turmell}"
 password="${TURMELL_PG_PASSWORD:-turmell}"
 db="${TURMELL_PG_DB:-turmell_test}"
+app_user="${TURMELL_PG_APP_USER:-turmell_app}"
+app_password="${TURMELL_PG_APP_PASSWORD:-turmell_app}"
 version="${TURMELL_PG_VERSION:-15}"
 cluster="${TURMELL_PG_CLUSTER:-main}"
 
@@ -49,11 +52,17 @@ until as_postgres psql -p "$port" -qtAc 'SELECT 1' >/dev/null 2>&1; do
   sleep 1
 done
 
-if [ "$(as_postgres psql -p "$port" -qtAc "SELECT 1 FROM pg_roles WHERE rolname = '$user'")" != 1 ]; then
-  as_postgres psql -p "$port" -qc "CREATE ROLE \"$user\" LOGIN PASSWORD '$password'" >&2
-else
-  as_postgres psql -p "$port" -qc "ALTER ROLE \"$user\" LOGIN PASSWORD '$password'" >&2
-fi
+# The test role owns the test database and its tables (a clinic's administrator); the app role
+# owns nothing and gets its privileges from `turmell-cli db grant` (docs/security.md).
+ensure_role() { # ensure_role NAME PASSWORD
+  if [ "$(as_postgres psql -p "$port" -qtAc "SELECT 1 FROM pg_roles WHERE rolname = '$1'")" != 1 ]; then
+    as_postgres psql -p "$port" -qc "CREATE ROLE \"$1\" LOGIN PASSWORD '$2'" >&2
+  else
+    as_postgres psql -p "$port" -qc "ALTER ROLE \"$1\" LOGIN PASSWORD '$2'" >&2
+  fi
+}
+ensure_role "$user" "$password"
+ensure_role "$app_user" "$app_password"
 if [ "$(as_postgres psql -p "$port" -qtAc "SELECT 1 FROM pg_database WHERE datname = '$db'")" != 1 ]; then
   as_postgres createdb -p "$port" -O "$user" "$db" >&2
 fi
@@ -94,18 +103,20 @@ if [ "$current_cert" != "$tls/server.crt" ] || [ "$(as_postgres psql -p "$port" 
 fi
 # No connection of the test role without TLS: the first matching pg_hba.conf line decides.
 hba="$(as_postgres psql -p "$port" -qtAc 'SHOW hba_file')"
-if ! grep -q "^hostnossl all $user 127.0.0.1/32 reject" "$hba"; then
-  tmp="$(mktemp)"
-  {
-    echo "# Turmell tests: the test role connects with TLS only (tests/storage/start-postgres.sh)"
-    echo "hostnossl all $user 127.0.0.1/32 reject"
-    echo "hostnossl all $user ::1/128 reject"
-    cat "$hba"
-  } >"$tmp"
-  cat "$tmp" >"$hba"
-  rm -f "$tmp"
-  as_postgres psql -p "$port" -qtAc 'SELECT pg_reload_conf()' >/dev/null
-fi
+for role in "$user" "$app_user"; do
+  if ! grep -q "^hostnossl all $role 127.0.0.1/32 reject" "$hba"; then
+    tmp="$(mktemp)"
+    {
+      echo "# Turmell tests: role $role connects with TLS only (tests/storage/start-postgres.sh)"
+      echo "hostnossl all $role 127.0.0.1/32 reject"
+      echo "hostnossl all $role ::1/128 reject"
+      cat "$hba"
+    } >"$tmp"
+    cat "$tmp" >"$hba"
+    rm -f "$tmp"
+    as_postgres psql -p "$port" -qtAc 'SELECT pg_reload_conf()' >/dev/null
+  fi
+done
 # The reload is asynchronous: wait until a TLS connection is what the server gives.
 i=0
 settings="host=127.0.0.1 port=$port dbname=$db user=$user password=$password sslmode=verify-full sslrootcert=$tls/ca.crt"
@@ -120,3 +131,4 @@ done
 
 echo "export TURMELL_TEST_PG='$settings'"
 echo "export TURMELL_TEST_PG_OTHER_CA='$tls/other-ca.crt'"
+echo "export TURMELL_TEST_PG_APP='host=127.0.0.1 port=$port dbname=$db user=$app_user password=$app_password sslmode=verify-full sslrootcert=$tls/ca.crt'"

@@ -17,6 +17,7 @@ target_sources(turmell_core PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/CaptureWriter.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/ClinicalRecords.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/ContentCheck.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/ServerRoles.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/Database.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/DatabaseConfig.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/Pseudonym.h
@@ -29,6 +30,7 @@ target_sources(turmell_core PRIVATE
   CaptureWriter.cpp
   ClinicalRecords.cpp
   ContentCheck.cpp
+  ServerRoles.cpp
   Database.cpp
   DatabaseConfig.cpp
   Pseudonym.cpp

@@ -34,6 +34,29 @@ namespace {
 
 std::atomic<int> g_connectionCounter{0};
 
+// Why the role connected to a PostgreSQL schema at `found` (0: no tables yet) cannot migrate it,
+// or empty when it can: it must own the schema's tables, or for a new schema be allowed to
+// create in it. The application's least-privilege role never can (ServerRoles.h). found < 0:
+// the schema itself is missing and the caller knows the role may not create it.
+QString postgresMigrationRefusal(QSqlDatabase& db, int found) {
+  if (found >= 0) {
+    const QString query =
+        found == 0 ? QStringLiteral("SELECT has_schema_privilege(current_schema(), 'CREATE')")
+                   : QStringLiteral(
+                         "SELECT pg_get_userbyid(relowner) = current_user FROM pg_class "
+                         "WHERE oid = to_regclass('turmell_schema')");
+    const auto allowed = sql::scalar(db, query);
+    if (!allowed || allowed->isNull() || allowed->toBool()) return {};
+  }
+  const QString role =
+      sql::scalar(db, QStringLiteral("SELECT current_user")).value_or(QVariant()).toString();
+  return QStringLiteral(
+             "the role %1 may not change the schema (it is the application's role, which owns "
+             "nothing): the tables' owner migrates it and grants the role its privileges with "
+             "'turmell-cli db grant --database <the owner's settings> --role %1'")
+      .arg(role);
+}
+
 // What to do about a TLS failure, appended to libpq's message; empty for any other failure.
 QString tlsHint(const DatabaseConfig& config, const QString& message) {
   const QString m = message.toLower();
@@ -277,9 +300,24 @@ std::unique_ptr<Database> Database::open(const DatabaseConfig& config, const Ope
       qCWarning(lcStorage) << "journal mode is" << mode->toString() << "not WAL for" << where;
   } else if (!sqlite) {
     if (!config.pgSchema.isEmpty()) {
-      if (!sql::exec(db, QStringLiteral("CREATE SCHEMA IF NOT EXISTS %1").arg(config.pgSchema),
-                     &error) ||
-          !sql::exec(db, QStringLiteral("SET search_path TO %1").arg(config.pgSchema), &error))
+      // Created only when absent: the application's least-privilege role (ServerRoles.h) may
+      // use the schema but not create one, and PostgreSQL checks that before IF NOT EXISTS.
+      QSqlQuery exists(db);
+      exists.prepare(QStringLiteral("SELECT 1 FROM pg_namespace WHERE nspname = ?"));
+      exists.addBindValue(config.pgSchema);
+      if (!sql::execPrepared(exists, &error))
+        return refuse(OpenStatus::CannotOpen, QStringLiteral("%1: %2").arg(where, error));
+      if (!exists.next()) {
+        const auto mayCreate = sql::scalar(
+            db, QStringLiteral("SELECT has_database_privilege(current_database(), 'CREATE')"));
+        if (mayCreate && !mayCreate->isNull() && !mayCreate->toBool())
+          return refuse(OpenStatus::MigrationFailed,
+                        QStringLiteral("%1 holds no Turmell schema yet, and %2")
+                            .arg(where, postgresMigrationRefusal(db, -1)));
+        if (!sql::exec(db, QStringLiteral("CREATE SCHEMA %1").arg(config.pgSchema), &error))
+          return refuse(OpenStatus::CannotOpen, QStringLiteral("%1: %2").arg(where, error));
+      }
+      if (!sql::exec(db, QStringLiteral("SET search_path TO %1").arg(config.pgSchema), &error))
         return refuse(OpenStatus::CannotOpen, QStringLiteral("%1: %2").arg(where, error));
     }
     sql::exec(db, QStringLiteral("SET client_min_messages TO warning"), nullptr);
@@ -333,6 +371,21 @@ std::unique_ptr<Database> Database::open(const DatabaseConfig& config, const Ope
       if (!b.ok)
         return refuse(OpenStatus::MigrationFailed,
                       QStringLiteral("%1: no backup before migration: %2").arg(where, b.message));
+    }
+    // A clinic server's application role owns nothing and may not change the schema: say so,
+    // and who can, rather than fail on the migration's first statement.
+    if (!sqlite) {
+      const QString who = postgresMigrationRefusal(db, found);
+      if (!who.isEmpty())
+        return refuse(OpenStatus::MigrationFailed,
+                      found == 0
+                          ? QStringLiteral("%1 holds no Turmell schema yet, and %2").arg(where, who)
+                          : QStringLiteral("%1 has schema %2 and this version needs %3, "
+                                           "but %4")
+                                .arg(where)
+                                .arg(found)
+                                .arg(kSchemaVersion)
+                                .arg(who));
     }
     // SQLite: create or migrate under one exclusive transaction, reading the version again
     // inside it: of two processes opening a new file at once, the second waits and then finds
