@@ -20,7 +20,7 @@
 namespace turmell::cli {
 namespace {
 
-const QString kSubcommands = QStringLiteral("add, list, disable, enable, passwd");
+const QString kSubcommands = QStringLiteral("add, list, disable, enable, unlock, passwd");
 
 QJsonObject toJson(const storage::Account& a) {
   return {{QStringLiteral("name"), a.name},
@@ -29,7 +29,12 @@ QJsonObject toJson(const storage::Account& a) {
           {QStringLiteral("disabled"), a.disabled},
           {QStringLiteral("demo"), a.singleUser},
           {QStringLiteral("created_at"), a.createdAt},
-          {QStringLiteral("password_changed_at"), a.passwordChangedAt}};
+          {QStringLiteral("password_changed_at"), a.passwordChangedAt},
+          {QStringLiteral("failed_signins"), a.failedSignIns},
+          {QStringLiteral("locked_until"),
+           a.lockedAt(QDateTime::currentDateTimeUtc())
+               ? QJsonValue(a.lockedUntil.toUTC().toString(Qt::ISODateWithMs))
+               : QJsonValue()}};
 }
 
 QString listText(const std::vector<storage::Account>& accounts) {
@@ -41,6 +46,11 @@ QString listText(const std::vector<storage::Account>& accounts) {
     if (!a.fullName.isEmpty()) notes << a.fullName;
     if (a.disabled) notes << QStringLiteral("disabled");
     if (a.singleUser) notes << QStringLiteral("demo database's own account");
+    if (a.lockedAt(QDateTime::currentDateTimeUtc()))
+      notes << QStringLiteral("locked until %1 UTC (account unlock %2)")
+                   .arg(a.lockedUntil.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm")), a.name);
+    else if (a.failedSignIns > 0)
+      notes << QStringLiteral("%1 wrong password(s) since the last sign-in").arg(a.failedSignIns);
     text += (line + QStringLiteral("  ") + notes.join(QStringLiteral(", "))).trimmed() +
             QLatin1Char('\n');
   }
@@ -218,6 +228,14 @@ int runAccount(const QStringList& arguments) {
       }
       printOut(QStringLiteral("changed the password of %1\n").arg(name));
     }
+    return kExitOk;
+  }
+  if (sub == QLatin1String("unlock")) {
+    if (!storage::unlockAccount(*db, name, &error)) {
+      printError(command, error);
+      return kExitDataError;
+    }
+    printOut(QStringLiteral("unlocked %1: its failed sign-ins are forgotten\n").arg(name));
     return kExitOk;
   }
   const bool disable = sub == QLatin1String("disable");

@@ -227,5 +227,72 @@ TEST(AccountCli, TheFirstAccountOfADatabaseWithoutAccountsIsItsAdministrator) {
   EXPECT_EQ(check.json().value("access").toString(), QStringLiteral("accounts"));
 }
 
+// Five wrong passwords in a row lock an account for 15 minutes (storage/Accounts.h): the CLI
+// says so and until when, `account list` shows it, and an administrator's `account unlock`
+// ends it; a locked administrator cannot unlock itself.
+TEST(AccountCli, WrongPasswordsLockAnAccountUntilAnAdministratorUnlocksIt) {
+  QTemporaryDir dir;
+  const QString db = dir.filePath("clinic.sqlite");
+  const QString bossPw = passwordFile(dir, "boss.pw", "the boss's long password");
+  const QString rosaPw = passwordFile(dir, "rosa.pw", "rosa's own long password");
+  const QString wrongPw = passwordFile(dir, "wrong.pw", "a guessed long password");
+  ASSERT_EQ(runCli({"account", "add", "boss", "--role", "administrator", "--new-password-file",
+                    bossPw, "--database", db})
+                .exitCode,
+            0);
+  const QStringList asBoss{"--database", db, "--user", "boss", "--password-file", bossPw};
+  ASSERT_EQ(runCli(QStringList{"account", "add", "rosa", "--role", "clinician",
+                               "--new-password-file", rosaPw} +
+                   asBoss)
+                .exitCode,
+            0);
+  const QStringList listRosa{"progress", "--database", db, "--patient", "H-1"};
+  CliResult r;
+  for (int i = 0; i < 5; ++i)
+    r = runCli(listRosa + QStringList{"--user", "rosa", "--password-file", wrongPw});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_TRUE(r.errLine().contains("the account rosa is locked until"))
+      << r.errLine().toStdString();
+  // The right password is refused while locked.
+  const CliResult right =
+      runCli(listRosa + QStringList{"--user", "rosa", "--password-file", rosaPw});
+  EXPECT_EQ(right.exitCode, 1);
+  EXPECT_TRUE(right.errLine().contains("account unlock rosa")) << right.errLine().toStdString();
+
+  const CliResult list = runCli(QStringList{"account", "list", "--json"} + asBoss);
+  ASSERT_EQ(list.exitCode, 0) << list.errLine().toStdString();
+  bool seen = false;
+  for (const QJsonValue& a : list.json().value("accounts").toArray()) {
+    if (a.toObject().value("name").toString() != "rosa") continue;
+    seen = true;
+    EXPECT_TRUE(a.toObject().value("locked_until").isString());
+  }
+  EXPECT_TRUE(seen);
+  EXPECT_TRUE(QString::fromUtf8(runCli(QStringList{"account", "list"} + asBoss).out)
+                  .contains("locked until"));
+
+  // Only an administrator unlocks; then the right password signs in again.
+  const CliResult self = runCli(
+      {"account", "unlock", "rosa", "--database", db, "--user", "rosa", "--password-file", rosaPw});
+  EXPECT_EQ(self.exitCode, 1);
+  const CliResult unlock = runCli(QStringList{"account", "unlock", "rosa"} + asBoss);
+  ASSERT_EQ(unlock.exitCode, 0) << unlock.errLine().toStdString();
+  const CliResult again =
+      runCli(listRosa + QStringList{"--user", "rosa", "--password-file", rosaPw});
+  EXPECT_FALSE(again.errLine().contains("locked")) << again.errLine().toStdString();
+  EXPECT_FALSE(again.errLine().contains("password is wrong")) << again.errLine().toStdString();
+
+  // The audit log holds the attempts, with the lock and the unlock.
+  auto open = openReadOnly(db);
+  ASSERT_TRUE(open);
+  int locks = 0, unlocks = 0;
+  for (const storage::AuditEntry& e : storage::auditEntries(*open, "accounts")) {
+    locks += e.operation == "SIGNIN_LOCKED";
+    unlocks += e.operation == "SIGNIN_UNLOCKED";
+  }
+  EXPECT_EQ(locks, 1);
+  EXPECT_EQ(unlocks, 1);
+}
+
 }  // namespace
 }  // namespace turmell::test

@@ -153,6 +153,85 @@ TEST_P(Accounts, SignInChecksThePasswordAndTheAccountsState) {
   EXPECT_FALSE(setAccountPassword(*db, QStringLiteral("nobody"), "a new long password", &error));
 }
 
+// The limit on failed sign-ins: kMaxFailedSignIns wrong passwords in a row lock the account for
+// kSignInLockMinutes, during which the right password is refused too; the lock ends on its own
+// or by an administrator; every failure, lock and unlock is an audit event; the right password
+// clears the count. The clock is passed in, so the lock's end is tested without waiting.
+TEST_P(Accounts, WrongPasswordsInARowLockTheAccountForAWhile) {
+  auto db = openOrFail();
+  ASSERT_TRUE(db);
+  QString error;
+  ASSERT_TRUE(addAccount(
+      *db, {QStringLiteral("root.admin"), {}, Role::Administrator, kAlicePassword, false}, &error));
+  ASSERT_TRUE(addAccount(*db, {QStringLiteral("alice"), {}, Role::Clinician, kAlicePassword, false},
+                         &error));
+  const QDateTime t0 = QDateTime(QDate(2026, 12, 21), QTime(9, 0), Qt::UTC);
+  const QString plain = authenticate(*db, "mallory", "guess one two", t0).message;
+
+  // Four wrong passwords read as an unknown name's; a right one clears the count.
+  for (int i = 0; i < kMaxFailedSignIns - 1; ++i) {
+    const SignIn s = authenticate(*db, "alice", "guess one two", t0.addSecs(i));
+    EXPECT_FALSE(s.account);
+    EXPECT_EQ(s.message, plain);
+  }
+  EXPECT_EQ(findAccount(*db, "alice")->failedSignIns, kMaxFailedSignIns - 1);
+  ASSERT_TRUE(authenticate(*db, "alice", kAlicePassword, t0.addSecs(10)).account);
+  EXPECT_EQ(findAccount(*db, "alice")->failedSignIns, 0);
+
+  // Five in a row lock it, and the message says until when.
+  SignIn last;
+  for (int i = 0; i < kMaxFailedSignIns; ++i)
+    last = authenticate(*db, "alice", "guess one two", t0.addSecs(20 + i));
+  const QDateTime end = t0.addSecs(20 + kMaxFailedSignIns - 1 + 60 * kSignInLockMinutes);
+  EXPECT_TRUE(last.message.contains("the account alice is locked until 2026-12-21 09:15 UTC"))
+      << last.message.toStdString();
+  const auto locked = findAccount(*db, "alice");
+  ASSERT_TRUE(locked);
+  EXPECT_EQ(locked->lockedUntil, end);
+  EXPECT_TRUE(locked->lockedAt(end.addSecs(-1)));
+  // While locked even the right password is refused, and the lock does not move.
+  const SignIn right = authenticate(*db, "alice", kAlicePassword, end.addSecs(-60));
+  EXPECT_FALSE(right.account);
+  EXPECT_TRUE(right.message.contains("locked until")) << right.message.toStdString();
+  EXPECT_EQ(findAccount(*db, "alice")->lockedUntil, end);
+  // Other accounts are not affected.
+  EXPECT_TRUE(authenticate(*db, "root.admin", kAlicePassword, end.addSecs(-60)).account);
+  // After the lock the right password signs in, and clears the lock.
+  ASSERT_TRUE(authenticate(*db, "alice", kAlicePassword, end.addSecs(1)).account);
+  EXPECT_FALSE(findAccount(*db, "alice")->lockedUntil.isValid());
+
+  // An administrator unlocks at once; so does a new password.
+  for (int i = 0; i < kMaxFailedSignIns; ++i) authenticate(*db, "alice", "guess one two", end);
+  ASSERT_TRUE(findAccount(*db, "alice")->lockedAt(end.addSecs(1)));
+  ASSERT_TRUE(unlockAccount(*db, "alice", &error)) << error.toStdString();
+  EXPECT_TRUE(authenticate(*db, "alice", kAlicePassword, end.addSecs(2)).account);
+  for (int i = 0; i < kMaxFailedSignIns; ++i) authenticate(*db, "alice", "guess one two", end);
+  ASSERT_TRUE(setAccountPassword(*db, "alice", "a new long password", &error));
+  EXPECT_TRUE(authenticate(*db, "alice", "a new long password", end.addSecs(2)).account);
+  EXPECT_FALSE(unlockAccount(*db, "nobody", &error));
+  EXPECT_TRUE(error.contains("no account called nobody")) << error.toStdString();
+
+  // The audit log holds each failure with who tried, the locks and the unlock; the chain and the
+  // content check still pass (events change no row).
+  int failed = 0, locks = 0, unlocks = 0;
+  for (const AuditEntry& e : auditEntries(*db, "accounts", findAccount(*db, "alice")->id)) {
+    failed += e.operation == "SIGNIN_FAILED";
+    locks += e.operation == "SIGNIN_LOCKED";
+    unlocks += e.operation == "SIGNIN_UNLOCKED";
+    if (e.operation.startsWith("SIGNIN")) {
+      EXPECT_FALSE(parseActor(e.who).osUser.isEmpty()) << e.who.toStdString();
+      EXPECT_EQ(parseActor(e.who).host, QSysInfo::machineHostName());
+    }
+  }
+  EXPECT_EQ(locks, 3);
+  EXPECT_EQ(unlocks, 1);
+  // 4 + 4 before each lock, 4 twice more, and the right password refused while locked.
+  EXPECT_EQ(failed, 4 + 4 + 4 + 4 + 1);
+  EXPECT_TRUE(verifyAuditChain(*db).ok);
+  const ContentReport content = checkContent(*db);
+  EXPECT_TRUE(content.ok) << content.error.toStdString();
+}
+
 TEST_P(Accounts, TheAuditLogNamesTheAccountTheOsUserAndTheHost) {
   auto db = openOrFail();
   ASSERT_TRUE(db);

@@ -12,6 +12,7 @@
 #include <cstdio>
 
 #include "storage/Schema.h"
+#include "turmell/storage/Accounts.h"
 #include "turmell/storage/Database.h"
 
 namespace {
@@ -118,6 +119,17 @@ bool fill(QSqlDatabase& db, int version) {
          "gyro_bias_z_dps, gravity_g, tilt_deg) VALUES (1, 0, 0.5, -0.25, 0.125, 1.002, 1.5)";
     s << "INSERT INTO calibration_imus (calibration_id, imu, gyro_bias_x_dps, gyro_bias_y_dps, "
          "gyro_bias_z_dps, gravity_g, tilt_deg) VALUES (1, 1, -0.75, 0.0, 0.25, 0.998, 2.5)";
+  }
+  if (version >= 10) {
+    // An administrator, password "frozen v10 password" (tests/data/README.md).
+    const QString hash = turmell::storage::hashPassword(QByteArrayLiteral("frozen v10 password"));
+    if (hash.isEmpty()) return false;
+    s << QStringLiteral(
+             "INSERT INTO accounts (id, name, full_name, role, password_hash, disabled, "
+             "single_user, created_at, password_changed_at) VALUES (1, 'frozen.admin', 'Frozen "
+             "Administrator', 'administrator', '%1', 0, 0, '2025-01-01T07:00:00.000Z', "
+             "'2025-01-01T07:00:00.000Z')")
+             .arg(hash);
   }
   for (const QString& sql : s)
     if (!run(db, sql)) return false;

@@ -6,6 +6,7 @@
 
 #include "StorageTestSupport.h"
 #include "TestPaths.h"
+#include "turmell/storage/Accounts.h"
 #include "turmell/storage/AuditLog.h"
 #include "turmell/storage/ContentCheck.h"
 
@@ -148,6 +149,13 @@ TEST_P(FrozenSchema, MigratesForwardKeepingEveryRecord) {
 
   // New writes work on the migrated file.
   EXPECT_TRUE(records.addPatient(samplePatient("H-0003", "New After Migration")));
+
+  // Schema 11: an account from schema 10 signs in as before, and its wrong passwords now count.
+  if (GetParam() >= 10) {
+    EXPECT_TRUE(authenticate(*db, "frozen.admin", "frozen v10 password").account);
+    for (int i = 0; i < kMaxFailedSignIns; ++i) authenticate(*db, "frozen.admin", "wrong guess");
+    EXPECT_TRUE(findAccount(*db, "frozen.admin")->lockedAt(QDateTime::currentDateTimeUtc()));
+  }
 }
 
 TEST_P(FrozenSchema, MigratedSchemaEqualsANewDatabase) {

@@ -2,10 +2,12 @@
 
 #include <sodium.h>
 
+#include <QJsonObject>
 #include <QRegularExpression>
 #include <QSqlQuery>
 
 #include "SqlUtil.h"
+#include "turmell/storage/AuditLog.h"
 
 namespace turmell::storage {
 namespace {
@@ -38,6 +40,47 @@ Account accountFrom(const QSqlQuery& q) {
 }
 
 bool hasAccountsTable(Database& db) { return db.schemaVersion() >= 10; }
+bool hasSignInGuard(Database& db) { return db.schemaVersion() >= 11; }
+
+QString utcText(const QDateTime& t) {
+  return t.toUTC().toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss.zzzZ"));
+}
+
+// The account's failed sign-ins and lock (Account::failedSignIns, lockedUntil), read into `a`.
+bool readGuard(QSqlDatabase& c, Account& a, QString* error) {
+  QSqlQuery q(c);
+  q.prepare(QStringLiteral("SELECT failures, locked_until FROM signin_guard WHERE account_id = ?"));
+  q.addBindValue(a.id);
+  if (!sql::execPrepared(q, error)) return false;
+  a.failedSignIns = 0;
+  a.lockedUntil = QDateTime();
+  if (q.next()) {
+    a.failedSignIns = q.value(0).toInt();
+    if (!q.value(1).isNull())
+      a.lockedUntil = QDateTime::fromString(q.value(1).toString(), Qt::ISODateWithMs);
+  }
+  return true;
+}
+
+bool readGuards(Database& db, std::vector<Account>& accounts, QString* error) {
+  if (!hasSignInGuard(db)) return true;
+  for (Account& a : accounts)
+    if (!readGuard(db.connection(), a, error)) return false;
+  return true;
+}
+
+QString lockedMessage(const Account& a) {
+  return QStringLiteral(
+             "the account %1 is locked until %2 UTC after %3 wrong passwords in a row: try again "
+             "then, or ask an administrator to unlock it (turmell-cli account unlock %1)")
+      .arg(a.name, a.lockedUntil.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm")))
+      .arg(kMaxFailedSignIns);
+}
+
+AuditEvent signInEvent(Database& db, const Account& a, const char* operation,
+                       const QJsonObject& values) {
+  return AuditEvent{db.actor(), QStringLiteral("accounts"), a.id, QLatin1String(operation), values};
+}
 
 // A hash to verify unknown names against, so that they take as long as known ones.
 const QString& dummyHash() {
@@ -184,6 +227,7 @@ std::optional<std::vector<Account>> listAccounts(Database& db, QString* error) {
     return std::nullopt;
   }
   while (q.next()) out.push_back(accountFrom(q));
+  if (!readGuards(db, out, error)) return std::nullopt;
   return out;
 }
 
@@ -194,7 +238,9 @@ std::optional<Account> findAccount(Database& db, const QString& name, QString* e
   q.addBindValue(name);
   if (!sql::execPrepared(q, error)) return std::nullopt;
   if (!q.next()) return std::nullopt;
-  return accountFrom(q);
+  Account a = accountFrom(q);
+  if (hasSignInGuard(db) && !readGuard(db.connection(), a, error)) return std::nullopt;
+  return a;
 }
 
 std::optional<Account> addAccount(Database& db, const NewAccount& account, QString* error) {
@@ -303,12 +349,51 @@ bool setAccountPassword(Database& db, const QString& name, const QByteArray& pas
           if (e) *e = QStringLiteral("there is no account called %1").arg(name);
           return false;
         }
-        return true;
+        if (!hasSignInGuard(db)) return true;
+        QSqlQuery g(c);
+        g.prepare(
+            QStringLiteral("DELETE FROM signin_guard WHERE account_id = (SELECT id FROM accounts "
+                           "WHERE name = ?)"));
+        g.addBindValue(name);
+        return sql::execPrepared(g, e);
       },
       error);
 }
 
-SignIn authenticate(Database& db, const QString& name, const QByteArray& password) {
+bool unlockAccount(Database& db, const QString& name, QString* error) {
+  if (!hasSignInGuard(db)) {
+    if (error)
+      *error = QStringLiteral("this database is too old for sign-in limits (schema %1)")
+                   .arg(db.schemaVersion());
+    return false;
+  }
+  QString e;
+  std::optional<Account> a = findAccount(db, name, &e);
+  if (!a) {
+    if (error) *error = e.isEmpty() ? QStringLiteral("there is no account called %1").arg(name) : e;
+    return false;
+  }
+  if (a->failedSignIns == 0 && !a->lockedUntil.isValid()) return true;  // nothing to undo
+  return db.write(
+      [&](QSqlDatabase& c, QString* err) {
+        QSqlQuery g(c);
+        g.prepare(QStringLiteral("DELETE FROM signin_guard WHERE account_id = ?"));
+        g.addBindValue(a->id);
+        if (!sql::execPrepared(g, err)) return false;
+        return appendAuditEvent(
+            c,
+            signInEvent(db, *a, "SIGNIN_UNLOCKED",
+                        QJsonObject{{QStringLiteral("failures"), a->failedSignIns},
+                                    {QStringLiteral("locked_until"),
+                                     a->lockedUntil.isValid() ? QJsonValue(utcText(a->lockedUntil))
+                                                              : QJsonValue()}}),
+            err);
+      },
+      error);
+}
+
+SignIn authenticate(Database& db, const QString& name, const QByteArray& password,
+                    const QDateTime& now) {
   SignIn out;
   std::optional<Account> account;
   QString hash;
@@ -327,10 +412,96 @@ SignIn authenticate(Database& db, const QString& name, const QByteArray& passwor
       hash = q.value(8).toString();
     }
   }
+  const bool guarded = account && hasSignInGuard(db);
+  if (guarded) {
+    QString error;
+    if (!readGuard(db.connection(), *account, &error)) {
+      out.message = QStringLiteral("cannot read the accounts: %1").arg(error);
+      return out;
+    }
+    if (account->lockedAt(now)) {
+      out.message = lockedMessage(*account);
+      // Recorded, not counted: the lock's end does not move.
+      QString why;
+      if (!db.write(
+              [&](QSqlDatabase& c, QString* e) {
+                return appendAuditEvent(
+                    c,
+                    signInEvent(db, *account, "SIGNIN_FAILED",
+                                QJsonObject{{QStringLiteral("reason"), QStringLiteral("locked")},
+                                            {QStringLiteral("locked_until"),
+                                             utcText(account->lockedUntil)}}),
+                    e);
+              },
+              &why))
+        qCWarning(lcStorage) << "a refused sign-in of" << account->name
+                             << "was not recorded:" << why;
+      return out;
+    }
+  }
   const bool right = verifyPassword(account ? hash : dummyHash(), password);
   if (!account || !right) {
     out.message = QStringLiteral("the account name or the password is wrong");
+    if (!guarded) return out;
+    // One more wrong password in a row, counted atomically (two workstations may fail at once);
+    // the kMaxFailedSignIns-th locks the account and starts the count again.
+    int failures = 0;
+    QDateTime lockedUntil;
+    QString why;
+    const bool counted = db.write(
+        [&](QSqlDatabase& c, QString* e) {
+          QSqlQuery up(c);
+          up.prepare(QStringLiteral(
+              "INSERT INTO signin_guard (account_id, failures, locked_until) VALUES (?, 1, NULL) "
+              "ON CONFLICT (account_id) DO UPDATE SET failures = signin_guard.failures + 1"));
+          up.addBindValue(account->id);
+          if (!sql::execPrepared(up, e)) return false;
+          Account guard = *account;
+          if (!readGuard(c, guard, e)) return false;
+          failures = guard.failedSignIns;
+          if (failures >= kMaxFailedSignIns) {
+            lockedUntil = now.addSecs(60 * kSignInLockMinutes);
+            QSqlQuery lock(c);
+            lock.prepare(QStringLiteral(
+                "UPDATE signin_guard SET failures = 0, locked_until = ? WHERE account_id = ?"));
+            lock.addBindValue(utcText(lockedUntil));
+            lock.addBindValue(account->id);
+            if (!sql::execPrepared(lock, e)) return false;
+          }
+          QJsonObject values{{QStringLiteral("reason"), QStringLiteral("wrong password")},
+                             {QStringLiteral("failures"), failures}};
+          if (lockedUntil.isValid())
+            values.insert(QStringLiteral("locked_until"), utcText(lockedUntil));
+          return appendAuditEvent(
+              c,
+              signInEvent(db, *account, lockedUntil.isValid() ? "SIGNIN_LOCKED" : "SIGNIN_FAILED",
+                          values),
+              e);
+        },
+        &why);
+    if (!counted) {
+      qCWarning(lcStorage) << "a failed sign-in of" << account->name << "was not counted:" << why;
+    } else if (lockedUntil.isValid()) {
+      // The first kMaxFailedSignIns − 1 failures read as an unknown name's do; the lock is named.
+      account->lockedUntil = lockedUntil;
+      out.message = lockedMessage(*account);
+    }
     return out;
+  }
+  if (guarded && (account->failedSignIns > 0 || account->lockedUntil.isValid())) {
+    QString why;
+    if (!db.write(
+            [&](QSqlDatabase& c, QString* e) {
+              QSqlQuery g(c);
+              g.prepare(QStringLiteral("DELETE FROM signin_guard WHERE account_id = ?"));
+              g.addBindValue(account->id);
+              return sql::execPrepared(g, e);
+            },
+            &why))
+      qCWarning(lcStorage) << "the failed sign-ins of" << account->name
+                           << "were not cleared:" << why;
+    account->failedSignIns = 0;
+    account->lockedUntil = QDateTime();
   }
   if (account->disabled) {
     out.message =

@@ -139,9 +139,11 @@ ContentReport checkContent(Database& db) {
       if (who.startsWith(QLatin1String("direct SQL")))
         out.directSql.push_back(
             {q.value(0).toLongLong(), q.value(1).toString(), who, table, row, op});
-      // Events that change no row: exports, printed reports, reads of patient data.
-      if (op == QLatin1String("EXPORT") || op == QLatin1String("READ") || !content.contains(table))
-        continue;
+      // Only row changes count; the rest are events that change no row: exports, printed
+      // reports, reads of patient data, failed sign-ins.
+      const bool rowChange = op == QLatin1String("INSERT") || op == QLatin1String("UPDATE") ||
+                             op == QLatin1String("DELETE") || op == QLatin1String("BASELINE");
+      if (!rowChange || !content.contains(table)) continue;
       latest[{table, row}] = Latest{op, q.value(6).toString()};
     }
   }

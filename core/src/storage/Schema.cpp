@@ -683,6 +683,20 @@ QStringList version10(Backend backend) {
   return s;
 }
 
+// Version 11: limits on failed sign-ins (storage/Accounts.h, authenticate). One row per account
+// that has failed since its last sign-in: how many wrong passwords in a row, and until when the
+// account is locked. A working table like capture_leases, not audited row by row (it changes on
+// every attempt); each failed sign-in and each lock is an audit event instead (SIGNIN_FAILED,
+// SIGNIN_LOCKED), with who tried from which OS user and host.
+QStringList version11() {
+  return {QStringLiteral(
+              "CREATE TABLE signin_guard (account_id BIGINT PRIMARY KEY REFERENCES accounts(id) "
+              "ON DELETE CASCADE, failures INTEGER NOT NULL DEFAULT 0 CHECK (failures >= 0), "
+              "locked_until TEXT)"),
+          QStringLiteral("INSERT INTO units (table_name, column_name, unit) VALUES "
+                         "('signin_guard', 'locked_until', 'ISO 8601 UTC')")};
+}
+
 bool setVersion(QSqlDatabase& db, Backend backend, int version, QString* error) {
   if (backend == Backend::Sqlite)
     return sql::exec(db, QStringLiteral("PRAGMA user_version = %1").arg(version), error);
@@ -733,6 +747,7 @@ QStringList requiredTables(int version) {
       << "calibration_imus";
   if (version >= 8) t << "secrets";
   if (version >= 10) t << "accounts";
+  if (version >= 11) t << "signin_guard";
   return t;
 }
 
@@ -812,6 +827,8 @@ bool migrate(QSqlDatabase& db, Backend backend, int from, int to, QString* error
       statements = version9(db, backend);
     } else if (target == 10) {
       statements = version10(backend);
+    } else if (target == 11) {
+      statements = version11();
     }
     bool ok = true;
     for (const QString& s : statements) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QByteArray>
+#include <QDateTime>
 #include <QString>
 #include <optional>
 #include <vector>
@@ -51,7 +52,20 @@ struct Account {
   bool singleUser = false;  // the demo database's own administrator
   QString createdAt;        // UTC, ISO 8601
   QString passwordChangedAt;
+  // Wrong passwords in a row since the last sign-in or lock, and until when the account is
+  // locked (null: not locked; in the past: the lock is over). Schema 11 on (authenticate).
+  int failedSignIns = 0;
+  QDateTime lockedUntil;
+  bool lockedAt(const QDateTime& now) const { return lockedUntil.isValid() && lockedUntil > now; }
 };
+
+// Limits on failed sign-ins: after kMaxFailedSignIns wrong passwords in a row the account is
+// locked for kSignInLockMinutes, during which even the right password is refused; the count
+// starts again after the lock. An administrator unlocks it at once (unlockAccount, a new
+// password). Each failure and each refusal is an audit event naming who tried, from which OS
+// user and host (docs/security.md, "Limits on failed sign-ins").
+inline constexpr int kMaxFailedSignIns = 5;
+inline constexpr int kSignInLockMinutes = 15;
 
 // The demo administrator of `turmell-cli demo` (documented in docs/security.md): a simulated
 // database holds no patient, so its password is published.
@@ -102,7 +116,10 @@ std::optional<Account> addAccount(Database& db, const NewAccount& account, QStri
 // Disables (or enables again) the account called `name`. The last enabled administrator cannot
 // be disabled. False and *error on failure.
 bool setAccountDisabled(Database& db, const QString& name, bool disabled, QString* error);
-// Replaces the password of `name`. False and *error on failure.
+// Ends the lock of `name` and forgets its failed sign-ins (audited, SIGNIN_UNLOCKED). False and
+// *error when there is no such account or the write fails.
+bool unlockAccount(Database& db, const QString& name, QString* error);
+// Replaces the password of `name`, which also ends a lock. False and *error on failure.
 bool setAccountPassword(Database& db, const QString& name, const QByteArray& password,
                         QString* error);
 
@@ -111,10 +128,14 @@ struct SignIn {
   QString message;                 // one line when not
 };
 
-// Checks `name` and `password` against the accounts of `db`. One message for an unknown name
-// and a wrong password (it does not tell which names exist); a disabled account is named as
-// such only after its password was right.
-SignIn authenticate(Database& db, const QString& name, const QByteArray& password);
+// Checks `name` and `password` against the accounts of `db` at `now`. One message for an unknown
+// name and a wrong password (it does not tell which names exist); a disabled account is named as
+// such only after its password was right. A wrong password counts against the account, and the
+// kMaxFailedSignIns-th in a row locks it; a locked account is refused, naming the lock and when
+// it ends, whatever the password (which is not checked). The right password clears the count.
+// A database opened read-only cannot count: its refusals stand, uncounted.
+SignIn authenticate(Database& db, const QString& name, const QByteArray& password,
+                    const QDateTime& now = QDateTime::currentDateTimeUtc());
 
 // Makes `db` record `account` (and its role) as the actor of everything it writes from now on.
 void actAs(Database& db, const Account& account);

@@ -14,7 +14,7 @@ namespace turmell::storage {
 
 // The schema this build writes. Older databases are migrated forward on open; newer ones are
 // refused.
-inline constexpr int kSchemaVersion = 10;
+inline constexpr int kSchemaVersion = 11;
 
 // SQLite `PRAGMA application_id` of a Turmell database ("TRML").
 inline constexpr int kApplicationId = 0x54524D4C;
