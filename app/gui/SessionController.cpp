@@ -50,6 +50,7 @@
 #include "turmell/ui/ManifoldSurfaceView.h"
 #include "turmell/ui/NewSessionDialog.h"
 #include "turmell/ui/NoticeBar.h"
+#include "turmell/ui/NumberFormat.h"
 #include "turmell/ui/PatientDialog.h"
 #include "turmell/ui/PatientPanel.h"
 #include "turmell/ui/PlatformView.h"
@@ -88,13 +89,13 @@ QString trialStatusText(storage::TrialStatus status) {
   return SessionController::tr("rejected");
 }
 
-// "Núria Soler, right ankle, session of 20/12/26 14:05" (local time).
+// "Núria Soler, right ankle, session of 20/12/2026 14:05" (local time).
 QString sessionTitle(const session::SessionWorkspace& w) {
   return SessionController::tr("%1, %2, session of %3")
       .arg(w.patient.name,
            w.session.side == storage::Side::Left ? SessionController::tr("left ankle")
                                                  : SessionController::tr("right ankle"),
-           QLocale().toString(w.session.startedAt.toLocalTime(), QLocale::ShortFormat));
+           ui::formatLocalDateTime(w.session.startedAt));
 }
 
 }  // namespace
@@ -389,9 +390,8 @@ QVariant SessionController::SessionLabels::data(const QModelIndex& index, int ro
     return QIdentityProxyModel::data(index, role);
   // One line per session: when (local time) and which ankle.
   const storage::Session& s = sessions->sessionAt(index.row());
-  return SessionController::tr("%1 · %2").arg(
-      QLocale().toString(s.startedAt.toLocalTime(), QLocale::ShortFormat),
-      ui::StatusBanner::sideName(toUi(s.side)));
+  return SessionController::tr("%1 · %2").arg(ui::formatLocalDateTime(s.startedAt),
+                                              ui::StatusBanner::sideName(toUi(s.side)));
 }
 
 void SessionController::selectPatient(qint64 id) {
@@ -904,8 +904,7 @@ void SessionController::removeOrArchivePatient() {
   QString done;
   if (patient.archivedAt.isValid()) {
     box.setText(tr("%1 is archived since %2. Take the patient out of the archive?")
-                    .arg(patient.name, QLocale().toString(patient.archivedAt.toLocalTime(),
-                                                          QLocale::ShortFormat)));
+                    .arg(patient.name, ui::formatLocalDateTime(patient.archivedAt)));
     box.setStandardButtons(QMessageBox::Yes | QMessageBox::Cancel);
     if (box.exec() != QMessageBox::Yes) return;
     r = m_records->archivePatient(patient.id, false);
@@ -965,8 +964,7 @@ void SessionController::reviewTrials() {
     row.status = trialStatusText(t.status);
     row.analysable = t.status == storage::TrialStatus::Complete;
     row.samples = t.sampleCount;
-    row.started = QLocale().toString(QDateTime::fromMSecsSinceEpoch(t.startedAt_ms).toLocalTime(),
-                                     QLocale::ShortFormat);
+    row.started = ui::formatLocalDateTime(QDateTime::fromMSecsSinceEpoch(t.startedAt_ms));
     row.excluded = t.excluded;
     row.reason = t.exclusionReason;
     rows.push_back(std::move(row));

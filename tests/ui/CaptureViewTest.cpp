@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <QListWidget>
+#include <QPushButton>
 #include <QScrollBar>
 #include <QSignalSpy>
 #include <QTest>
@@ -92,6 +93,25 @@ TEST(CaptureView, FinishesAfterTheLastAcceptedTrial) {
   EXPECT_TRUE(view.finished());
   EXPECT_EQ(view.acceptedCount(), 3);
   EXPECT_EQ(finished.count(), 1);
+  // Every trial accepted: no open trial to restart from, so the button is off.
+  auto* begin = view.findChild<QPushButton*>(QStringLiteral("beginCapture"));
+  ASSERT_TRUE(begin);
+  EXPECT_FALSE(begin->isEnabled());
+}
+
+TEST(CaptureView, RestartsFromTheFirstOpenTrialWhileOneIsOpen) {
+  CaptureView view;
+  view.setPlan(1, 1);
+  auto* begin = view.findChild<QPushButton*>(QStringLiteral("beginCapture"));
+  ASSERT_TRUE(begin);
+  EXPECT_TRUE(begin->isEnabled());
+  view.begin();
+  view.trialStarted();
+  view.trialFinished(goodQuality(TrialKind::Neutral));
+  view.accept();
+  // Waiting for the flexion trial: restarting is offered.
+  EXPECT_TRUE(begin->isEnabled());
+  EXPECT_TRUE(begin->text().contains(QStringLiteral("first open trial")));
 }
 
 TEST(CaptureView, AnInterruptedTrialIsCapturedAgain) {

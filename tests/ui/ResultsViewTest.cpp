@@ -228,6 +228,12 @@ TEST(NumberFormat, DatesKeepTheirCentury) {
   EXPECT_EQ(formatDate(QDate(1926, 11, 8), es), QStringLiteral("8/11/1926"));
   EXPECT_EQ(formatDate(QDate(2026, 11, 8), us), QStringLiteral("11/8/2026"));
   EXPECT_TRUE(formatDate(QDate()).isEmpty());
+  // Instants too: a session list or a report's "computed at" never reads "26" for the year.
+  const QDateTime at(QDate(1999, 3, 7), QTime(8, 30), Qt::LocalTime);
+  EXPECT_EQ(formatLocalDateTime(at, es), QStringLiteral("7/3/1999 8:30"));
+  EXPECT_TRUE(formatLocalDateTime(at, us).startsWith(QStringLiteral("3/7/1999")))
+      << formatLocalDateTime(at, us).toStdString();
+  EXPECT_TRUE(formatLocalDateTime(QDateTime()).isEmpty());
 }
 
 // Runs with the process's time zone set to `tz` (POSIX TZ), then restores it.
@@ -264,7 +270,7 @@ TEST(ResultsView, ShowsWhenAResultWasComputedInLocalTime) {
   EXPECT_FALSE(view.provenanceText().contains(QStringLiteral("9:05")));
   EXPECT_TRUE(view.historyList()->itemText(0).contains(local));
   EXPECT_EQ(formatLocalDateTime(r.computedAt, QLocale(QLocale::Spanish, QLocale::Spain)),
-            QStringLiteral("1/4/26 11:05"));
+            QStringLiteral("1/4/2026 11:05"));
 }
 
 TEST(ResultsView, ExplainsTheGeodesicInClinicalWords) {

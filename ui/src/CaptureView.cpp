@@ -462,7 +462,9 @@ void CaptureView::refresh() {
     }
   }
   m_begin->setText(m_current < 0 ? tr("&Begin capture") : tr("&Restart from first open trial"));
-  m_begin->setEnabled(!running || state == StepState::Waiting);
+  // Nothing to restart once every trial is accepted (the session goes on to its analysis).
+  m_begin->setEnabled((!running || state == StepState::Waiting) &&
+                      acceptedCount() < static_cast<int>(m_steps.size()));
   m_start->setEnabled(running && state == StepState::Waiting);
   m_stop->setEnabled(running && state == StepState::Recording);
   m_accept->setEnabled(running && state == StepState::Review);

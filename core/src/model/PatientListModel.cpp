@@ -4,6 +4,7 @@
 #include <QLoggingCategory>
 #include <cmath>
 
+#include "turmell/model/LocalFormat.h"
 #include "turmell/storage/SearchText.h"
 
 Q_LOGGING_CATEGORY(lcModel, "turmell.model")
@@ -24,15 +25,6 @@ bool parseOptional(const QVariant& value, std::optional<double>* out) {
   if (!ok || !std::isfinite(v)) return false;
   *out = v;
   return true;
-}
-
-// The locale's short date format with a four-digit year ("12/04/1988", "4/12/1988").
-QString localDate(const QDate& d) {
-  const QLocale l;
-  QString format = l.dateFormat(QLocale::ShortFormat);
-  if (!format.contains(QLatin1String("yyyy")))
-    format.replace(QLatin1String("yy"), QLatin1String("yyyy"));
-  return l.toString(d, format);
 }
 
 }  // namespace

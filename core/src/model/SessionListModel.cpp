@@ -2,6 +2,7 @@
 
 #include <QLocale>
 
+#include "turmell/model/LocalFormat.h"
 #include "turmell/model/PatientListModel.h"
 
 namespace turmell::model {
@@ -45,7 +46,7 @@ QVariant SessionListModel::data(const QModelIndex& index, int role) const {
     case Date:
       if (role == SortRole) return s.startedAt;
       // Stored in UTC; shown in the user's local time and the locale's format.
-      return QLocale().toString(s.startedAt.toLocalTime(), QLocale::ShortFormat);
+      return localDateTime(s.startedAt);
     case Side:
       return storage::toString(s.side);
     case Examiner:

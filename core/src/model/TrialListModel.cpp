@@ -2,6 +2,7 @@
 
 #include <QLocale>
 
+#include "turmell/model/LocalFormat.h"
 #include "turmell/model/PatientListModel.h"
 
 namespace turmell::model {
@@ -11,9 +12,8 @@ namespace {
 // format, to the second.
 QString localTime(qint64 ms) {
   const QDateTime t = QDateTime::fromMSecsSinceEpoch(ms, Qt::UTC).toLocalTime();
-  const QLocale l;
-  return l.toString(t.date(), QLocale::ShortFormat) + QLatin1Char(' ') +
-         l.toString(t.time(), QStringLiteral("HH:mm:ss"));
+  return localDate(t.date()) + QLatin1Char(' ') +
+         QLocale().toString(t.time(), QStringLiteral("HH:mm:ss"));
 }
 
 // Three decimals in the locale's notation; a component that rounds to zero is "0.000", never
@@ -176,9 +176,7 @@ QVariant ResultListModel::data(const QModelIndex& index, int role) const {
   if (role != Qt::DisplayRole && role != SortRole) return {};
   switch (index.column()) {
     case Computed:
-      return role == SortRole
-                 ? QVariant(r.computedAt)
-                 : QVariant(QLocale().toString(r.computedAt.toLocalTime(), QLocale::ShortFormat));
+      return role == SortRole ? QVariant(r.computedAt) : QVariant(localDateTime(r.computedAt));
     case Method:
       return r.method;
     case TcDirection:

@@ -5,6 +5,8 @@
 #include <QString>
 #include <cmath>
 
+#include "turmell/model/LocalFormat.h"
+
 // How the views write numbers, dates and chart ticks for the user (header-only).
 namespace turmell::ui {
 
@@ -22,18 +24,13 @@ inline QString formatNumber(double value, int decimals, const QLocale& locale = 
 // A stored instant (UTC or any time spec) in the user's local time, in the locale's short
 // format; empty for an invalid date.
 inline QString formatLocalDateTime(const QDateTime& when, const QLocale& locale = QLocale()) {
-  if (!when.isValid()) return {};
-  return locale.toString(when.toLocalTime(), QLocale::ShortFormat);
+  return model::localDateTime(when, locale);
 }
 
 // A day in the locale's short format with a four-digit year (the Spanish short format's "26"
 // could be any century on a patient's record); empty for an invalid date.
 inline QString formatDate(const QDate& day, const QLocale& locale = QLocale()) {
-  if (!day.isValid()) return {};
-  QString format = locale.dateFormat(QLocale::ShortFormat);
-  if (!format.contains(QLatin1String("yyyy")))
-    format.replace(QLatin1String("yy"), QLatin1String("yyyy"));
-  return locale.toString(day, format);
+  return model::localDate(day, locale);
 }
 
 // The tick spacing of an axis spanning `span` with about `targetTicks` intervals: 1, 2 or 5
