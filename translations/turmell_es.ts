@@ -1326,6 +1326,10 @@
         <source>change the settings</source>
         <translation>cambiar la configuración</translation>
     </message>
+    <message>
+        <source>The account %1 is locked until %2 after %3 wrong passwords in a row: try again then, or ask an administrator to unlock it.</source>
+        <translation>La cuenta %1 está bloqueada hasta el %2 tras %3 contraseñas incorrectas seguidas: vuelva a intentarlo entonces o pida a un administrador que la desbloquee.</translation>
+    </message>
 </context>
 <context>
     <name>turmell::model::PatientListModel</name>

@@ -7,6 +7,7 @@
 #include "SessionController.h"
 #include "turmell/storage/AuditLog.h"
 #include "turmell/ui/NoticeBar.h"
+#include "turmell/ui/NumberFormat.h"
 #include "turmell/ui/SignInDialog.h"
 
 namespace turmell::app {
@@ -33,6 +34,11 @@ void SessionController::signInAs(const storage::Account& account) {
 QString SessionController::checkSignIn(const QString& name, const QByteArray& password) {
   const storage::SignIn in = storage::authenticate(*m_database, name, password);
   if (!in.account) {
+    if (in.lockedUntil.isValid())
+      return tr("The account %1 is locked until %2 after %3 wrong passwords in a row: try again "
+                "then, or ask an administrator to unlock it.")
+          .arg(name, ui::formatLocalDateTime(in.lockedUntil))
+          .arg(storage::kMaxFailedSignIns);
     if (in.message.contains(QLatin1String("disabled")))
       return tr("The account %1 is disabled: ask an administrator.").arg(name);
     if (in.message.startsWith(QLatin1String("cannot read")))

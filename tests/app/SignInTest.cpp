@@ -26,6 +26,7 @@
 #include "turmell/ui/ConnectionDialog.h"
 #include "turmell/ui/MainWindow.h"
 #include "turmell/ui/NoticeBar.h"
+#include "turmell/ui/NumberFormat.h"
 #include "turmell/ui/PatientPanel.h"
 #include "turmell/ui/SettingsDialog.h"
 #include "turmell/ui/SignInDialog.h"
@@ -143,6 +144,41 @@ TEST_F(SignIn, OnlyAClinicianOrAnAdministratorWithTheRightPasswordGetsIn) {
     EXPECT_TRUE(storage::verifyAuditChain(*db).ok);
     EXPECT_TRUE(storage::checkContent(*db).ok);  // a read changes no row
   }
+}
+
+// Five wrong passwords lock the account (storage/Accounts.h): the dialog then says so and until
+// when, in local time, and not "wrong password", which would have the clinician keep trying.
+TEST_F(SignIn, ALockedAccountIsToldItIsLockedAndUntilWhen) {
+  makeProtectedRecords();
+  ASSERT_NO_FATAL_FAILURE(openWindow());
+  QStringList said;
+  const auto answered = test::answerNextModal<ui::SignInDialog>([&](ui::SignInDialog& d) {
+    for (int i = 0; i < storage::kMaxFailedSignIns; ++i)
+      said << typeAndPress(d, QStringLiteral("alice"), "not alice's password");
+    said << typeAndPress(d, QStringLiteral("alice"), kAlice);  // right, but locked
+    screenshot(d, QStringLiteral("01b-account-locked"));
+    said << typeAndPress(d, QStringLiteral("boss"), "the boss's long password");
+  });
+  ASSERT_TRUE(m_controller->signInAtStart());
+  ASSERT_TRUE(*answered);
+  ASSERT_EQ(said.size(), storage::kMaxFailedSignIns + 2);
+  EXPECT_EQ(said[0], QStringLiteral("The account name or the password is wrong."));
+  QDateTime until;
+  {
+    auto db = storage::Database::open(m_config);
+    ASSERT_TRUE(db);
+    until = storage::findAccount(*db, QStringLiteral("alice"))->lockedUntil;
+  }
+  ASSERT_TRUE(until.isValid());
+  for (int i : {storage::kMaxFailedSignIns - 1, storage::kMaxFailedSignIns}) {
+    EXPECT_TRUE(said[i].startsWith(QStringLiteral("The account alice is locked until ")))
+        << said[i].toStdString();
+    EXPECT_TRUE(said[i].contains(ui::formatLocalDateTime(until))) << said[i].toStdString();
+    EXPECT_TRUE(said[i].contains(QStringLiteral("ask an administrator")));
+  }
+  EXPECT_TRUE(said.back().isEmpty()) << said.back().toStdString();  // another account gets in
+  ASSERT_TRUE(m_controller->account());
+  EXPECT_EQ(m_controller->account()->name, QStringLiteral("boss"));
 }
 
 // The settings hold the clinic's limits: a clinician is told that only an administrator may

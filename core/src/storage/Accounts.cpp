@@ -421,6 +421,7 @@ SignIn authenticate(Database& db, const QString& name, const QByteArray& passwor
     }
     if (account->lockedAt(now)) {
       out.message = lockedMessage(*account);
+      out.lockedUntil = account->lockedUntil;
       // Recorded, not counted: the lock's end does not move.
       QString why;
       if (!db.write(
@@ -485,6 +486,7 @@ SignIn authenticate(Database& db, const QString& name, const QByteArray& passwor
       // The first kMaxFailedSignIns − 1 failures read as an unknown name's do; the lock is named.
       account->lockedUntil = lockedUntil;
       out.message = lockedMessage(*account);
+      out.lockedUntil = lockedUntil;
     }
     return out;
   }

@@ -126,6 +126,7 @@ bool setAccountPassword(Database& db, const QString& name, const QByteArray& pas
 struct SignIn {
   std::optional<Account> account;  // set when signed in
   QString message;                 // one line when not
+  QDateTime lockedUntil;           // set when refused because the account is locked (UTC)
 };
 
 // Checks `name` and `password` against the accounts of `db` at `now`. One message for an unknown
