@@ -3,17 +3,15 @@
 #include <Eigen/Dense>
 #include <utility>
 
+#include "turmell/kinematics/Twist.h"
+
 namespace turmell::analysis::detail {
 namespace {
 
 using Matrix3 = Eigen::Matrix3d;
 using Vector3 = Eigen::Vector3d;
 
-Matrix3 cross(const Vector3& w) {
-  Matrix3 m;
-  m << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;
-  return m;
-}
+using kinematics::hat;  // [w]×
 
 // rotateAbout(w, q, θ, x) = q + M (x − q), M = c I + s [w]× + (1 − c) w wᵀ, written for the
 // ambient w (the formula's, not a normalised one, so that the derivatives are those of the
@@ -25,13 +23,13 @@ struct Rotation {
 
   Rotation(const double* axis, double angle)
       : w(axis[0], axis[1], axis[2]), c(std::cos(angle)), s(std::sin(angle)) {
-    M = c * Matrix3::Identity() + s * cross(w) + (1.0 - c) * w * w.transpose();
+    M = c * Matrix3::Identity() + s * hat(w) + (1.0 - c) * w * w.transpose();
   }
   // ∂(M v)/∂θ
   Vector3 dAngle(const Vector3& v) const { return -s * v + c * w.cross(v) + s * w * w.dot(v); }
   // ∂(M v)/∂w
   Matrix3 dAxis(const Vector3& v) const {
-    return -s * cross(v) + (1.0 - c) * (w.dot(v) * Matrix3::Identity() + w * v.transpose());
+    return -s * hat(v) + (1.0 - c) * (w.dot(v) * Matrix3::Identity() + w * v.transpose());
   }
 };
 

@@ -42,8 +42,12 @@ Account accountFrom(const QSqlQuery& q) {
 bool hasAccountsTable(Database& db) { return db.schemaVersion() >= 10; }
 bool hasSignInGuard(Database& db) { return db.schemaVersion() >= 11; }
 
-QString utcText(const QDateTime& t) {
-  return t.toUTC().toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss.zzzZ"));
+// Forgets the account's failed sign-ins and lock (a right password, an unlock, a new password).
+bool clearGuard(QSqlDatabase& c, qint64 accountId, QString* error) {
+  QSqlQuery g(c);
+  g.prepare(QStringLiteral("DELETE FROM signin_guard WHERE account_id = ?"));
+  g.addBindValue(accountId);
+  return sql::execPrepared(g, error);
 }
 
 // The account's failed sign-ins and lock (Account::failedSignIns, lockedUntil), read into `a`.
@@ -376,17 +380,15 @@ bool unlockAccount(Database& db, const QString& name, QString* error) {
   if (a->failedSignIns == 0 && !a->lockedUntil.isValid()) return true;  // nothing to undo
   return db.write(
       [&](QSqlDatabase& c, QString* err) {
-        QSqlQuery g(c);
-        g.prepare(QStringLiteral("DELETE FROM signin_guard WHERE account_id = ?"));
-        g.addBindValue(a->id);
-        if (!sql::execPrepared(g, err)) return false;
+        if (!clearGuard(c, a->id, err)) return false;
         return appendAuditEvent(
             c,
-            signInEvent(db, *a, "SIGNIN_UNLOCKED",
-                        QJsonObject{{QStringLiteral("failures"), a->failedSignIns},
-                                    {QStringLiteral("locked_until"),
-                                     a->lockedUntil.isValid() ? QJsonValue(utcText(a->lockedUntil))
-                                                              : QJsonValue()}}),
+            signInEvent(
+                db, *a, "SIGNIN_UNLOCKED",
+                QJsonObject{{QStringLiteral("failures"), a->failedSignIns},
+                            {QStringLiteral("locked_until"),
+                             a->lockedUntil.isValid() ? QJsonValue(sql::utcText(a->lockedUntil))
+                                                      : QJsonValue()}}),
             err);
       },
       error);
@@ -431,7 +433,7 @@ SignIn authenticate(Database& db, const QString& name, const QByteArray& passwor
                     signInEvent(db, *account, "SIGNIN_FAILED",
                                 QJsonObject{{QStringLiteral("reason"), QStringLiteral("locked")},
                                             {QStringLiteral("locked_until"),
-                                             utcText(account->lockedUntil)}}),
+                                             sql::utcText(account->lockedUntil)}}),
                     e);
               },
               &why))
@@ -465,14 +467,14 @@ SignIn authenticate(Database& db, const QString& name, const QByteArray& passwor
             QSqlQuery lock(c);
             lock.prepare(QStringLiteral(
                 "UPDATE signin_guard SET failures = 0, locked_until = ? WHERE account_id = ?"));
-            lock.addBindValue(utcText(lockedUntil));
+            lock.addBindValue(sql::utcText(lockedUntil));
             lock.addBindValue(account->id);
             if (!sql::execPrepared(lock, e)) return false;
           }
           QJsonObject values{{QStringLiteral("reason"), QStringLiteral("wrong password")},
                              {QStringLiteral("failures"), failures}};
           if (lockedUntil.isValid())
-            values.insert(QStringLiteral("locked_until"), utcText(lockedUntil));
+            values.insert(QStringLiteral("locked_until"), sql::utcText(lockedUntil));
           return appendAuditEvent(
               c,
               signInEvent(db, *account, lockedUntil.isValid() ? "SIGNIN_LOCKED" : "SIGNIN_FAILED",
@@ -492,14 +494,7 @@ SignIn authenticate(Database& db, const QString& name, const QByteArray& passwor
   }
   if (guarded && (account->failedSignIns > 0 || account->lockedUntil.isValid())) {
     QString why;
-    if (!db.write(
-            [&](QSqlDatabase& c, QString* e) {
-              QSqlQuery g(c);
-              g.prepare(QStringLiteral("DELETE FROM signin_guard WHERE account_id = ?"));
-              g.addBindValue(account->id);
-              return sql::execPrepared(g, e);
-            },
-            &why))
+    if (!db.write([&](QSqlDatabase& c, QString* e) { return clearGuard(c, account->id, e); }, &why))
       qCWarning(lcStorage) << "the failed sign-ins of" << account->name
                            << "were not cleared:" << why;
     account->failedSignIns = 0;

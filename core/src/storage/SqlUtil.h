@@ -67,10 +67,13 @@ inline std::optional<qint64> optInt(const QVariant& v) {
   return v.toLongLong();
 }
 
-// Now, UTC, in the audit triggers' format ("2026-12-21T10:31:30.123Z", ms).
-inline QString nowUtcText() {
-  return QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss.zzzZ"));
+// An instant, in UTC, in the audit triggers' format ("2026-12-21T10:31:30.123Z", ms).
+inline QString utcText(const QDateTime& t) {
+  return t.toUTC().toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss.zzzZ"));
 }
+
+// Now, in that format.
+inline QString nowUtcText() { return utcText(QDateTime::currentDateTimeUtc()); }
 
 // Text or NULL for an empty string.
 inline QVariant textOrNull(const QString& s) { return s.isEmpty() ? QVariant() : QVariant(s); }
