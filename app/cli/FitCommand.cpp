@@ -392,6 +392,7 @@ int runFit(const QStringList& arguments) {
                     {QStringLiteral("residual_warning"), d.residualWarning},
                     {QStringLiteral("axis_separation_deg"), d.axisSeparation_deg},
                     {QStringLiteral("angle_correlation"), d.angleCorrelation},
+                    {QStringLiteral("serial_correlation"), d.serialCorrelation},
                     {QStringLiteral("two_explanations"), d.ambiguous},
                     {QStringLiteral("prior_informed"), r.priorInformed}};
     // A slipped base's translation, fitted per offset group of the input (Poses.h).

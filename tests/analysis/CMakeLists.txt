@@ -8,9 +8,10 @@ turmell_add_test(analysis_tests
     ManifoldTest.cpp
     TrialQualityTest.cpp
     PoeResidualTest.cpp
+    SerialCorrelationTest.cpp
   LIBS Turmell::core Ceres::ceres
   TIMEOUT 300)
-# PoeResidualTest checks the area's private residual (core/src/analysis/PoeResidual.h).
+# PoeResidualTest and SerialCorrelationTest check the area's private parts (core/src/analysis).
 target_include_directories(analysis_tests PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
 
 # Issue 8: anatomical registration (reference tip, eqs. 42–45, attachment check).

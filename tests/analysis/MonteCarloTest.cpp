@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "analysis/PortableNormal.h"
 #include "turmell/analysis/AxisFit.h"
 #include "turmell/analysis/CramerRao.h"
 #include "turmell/analysis/Simulator.h"
@@ -144,6 +145,64 @@ TEST(MonteCarlo, CircleConfidenceIntervalsCoverTheTruthWithoutCoupling) {
   EXPECT_GE(e.tcPtCovered, 24);
   EXPECT_GE(e.stDirCovered, 24);
   EXPECT_GE(e.stPtCovered, 24);
+}
+
+TEST(MonteCarlo, PoeIntervalsCoverTheTruthWhenTheNoiseIsSmoothed) {
+  // The device reports an EWMA of its counts (α = 0.25): each coordinate's noise is then
+  // yₜ = (1 − α) yₜ₋₁ + α nₜ, serially correlated with τ = (2 − α) / α = 7. Treated as
+  // independent, 140 such samples would give intervals √7 too narrow, holding the truth about
+  // 1 − exp(−5.99 / 14) ≈ 35 % of the time; the fit measures τ from its residuals and widens
+  // the axes' covariance by it. The noise runs through the whole session, as on the device;
+  // 1.3 mm of raw noise is 0.49 mm per smoothed sample, the baseline's level.
+  constexpr double kAlpha = 0.25, kRaw_mm = 1.3;
+  SimulationOptions o;
+  o.noise_mm = 0.0;
+  Errors reported, independent;
+  double tauSum = 0.0;
+  for (int run = 0; run < kRuns; ++run) {
+    o.seed = 3000 + static_cast<std::uint64_t>(run);
+    Simulation sim = simulateTrials(o);
+    detail::PortableNormal normal(o.seed);
+    const auto raw = [&normal] { return kRaw_mm * normal(); };
+    Eigen::Matrix<double, 9, 1> y;
+    for (int k = 0; k < 9; ++k) y[k] = raw() * std::sqrt(kAlpha / (2.0 - kAlpha));
+    for (LabelledPose& p : sim.poses) {
+      for (int k = 0; k < 9; ++k) y[k] = (1.0 - kAlpha) * y[k] + kAlpha * raw();
+      p = makePose(p.trial, p.points.A + y.segment<3>(0), p.points.B + y.segment<3>(3),
+                   p.points.C + y.segment<3>(6));
+    }
+    FitResult r = fitAnkleAxes(sim.poses, FitOptions{});
+    ASSERT_TRUE(r.ok()) << r.message.toStdString();
+    tauSum += r.diagnostics.serialCorrelation;
+    reported.add(r, sim.truth);
+    // The same fit's intervals as they were before τ: the radii scale with √τ.
+    const double narrow = 1.0 / std::sqrt(r.diagnostics.serialCorrelation);
+    for (AxisEstimate* a : {&r.tc, &r.st}) {
+      a->directionCi95_deg *= narrow;
+      a->pointCi95_mm *= narrow;
+    }
+    independent.add(r, sim.truth);
+  }
+  std::printf(
+      "[ smoothed ] mean tau %.2f; 95%% CI coverage TC %d/%d %d/%d, ST %d/%d %d/%d (as if "
+      "independent: TC %d %d, ST %d %d)\n",
+      tauSum / kRuns, reported.tcDirCovered, kRuns, reported.tcPtCovered, kRuns,
+      reported.stDirCovered, kRuns, reported.stPtCovered, kRuns, independent.tcDirCovered,
+      independent.tcPtCovered, independent.stDirCovered, independent.stPtCovered);
+  // τ of the residuals, after each sample's θ took out the share of the noise along the motion
+  // and with Geyer's truncation over 60-sample trials, measures about 5 here (not 7); the
+  // coverage below is what counts.
+  EXPECT_GT(tauSum / kRuns, 3.5);
+  EXPECT_LT(tauSum / kRuns, 8.5);
+  EXPECT_GE(reported.tcDirCovered, 24);
+  EXPECT_GE(reported.tcPtCovered, 24);
+  EXPECT_GE(reported.stDirCovered, 24);
+  EXPECT_GE(reported.stPtCovered, 24);
+  // Without τ the intervals fail far more often than 5 %: the test can tell the difference.
+  // Measured: 74 of 120 against 110 (seeds 3000-3029).
+  EXPECT_LE(independent.tcDirCovered + independent.tcPtCovered + independent.stDirCovered +
+                independent.stPtCovered,
+            90);
 }
 
 TEST(CramerRao, MatchesTheFitsOwnCovarianceAtTheTruth) {

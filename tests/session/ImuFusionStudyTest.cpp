@@ -151,10 +151,11 @@ namespace {
 // same stored clean demo sessions (seeds 11 on, as ImuExclusion's study) analysed both ways
 // through the real data path. TURMELL_IMU_SESSION_SEEDS=N runs N seeds (docs/device.md,
 // "Fusing the IMU rotation into the pose": over 6 seeds the fusion halves the model residual
-// and the axes' 95 % intervals but not their errors, so it is not the default). Asserted: the
-// default fuses nothing, ApplyAndFuse fuses every sample the check passed, and the fused poses
-// fit the model more closely with narrower intervals (what makes the fusion misleading when the
-// errors stay as they are).
+// but not the axes' errors, so it is not the default). Asserted: the default fuses nothing,
+// ApplyAndFuse fuses every sample the check passed, and the fused poses fit the model more
+// closely without narrower intervals: their residuals are the more serially correlated, and the
+// fit's τ (FitDiagnostics::serialCorrelation) widens the intervals by it. Before τ the fused
+// intervals were half the wires', for the same errors: a confident wrong axis.
 TEST(ImuFusionStudy, AxisErrorWithAndWithoutTheFusedRotation) {
   const int seeds = test::studySize("TURMELL_IMU_SESSION_SEEDS", 1);
   std::vector<double> tc, st, wiresTc, wiresSt, rmsFused, rmsWires, ciRatio;
@@ -193,10 +194,12 @@ TEST(ImuFusionStudy, AxisErrorWithAndWithoutTheFusedRotation) {
     ciRatio.push_back(fit.st.directionCi95_deg / wires.st.directionCi95_deg);
     std::printf(
         "seed %llu: fused %d of %d samples; TC %.3f (95%% %.3f) ST %.3f (95%% %.3f) deg, model "
-        "RMS %.3f mm; wires only TC %.3f (95%% %.3f) ST %.3f (95%% %.3f) deg, model RMS %.3f mm\n",
+        "RMS %.3f mm, tau %.1f; wires only TC %.3f (95%% %.3f) ST %.3f (95%% %.3f) deg, model RMS "
+        "%.3f mm, tau %.1f\n",
         static_cast<unsigned long long>(seed), fused, ok, f.tc, fit.tc.directionCi95_deg, f.st,
-        fit.st.directionCi95_deg, fit.rms_mm, w.tc, wires.tc.directionCi95_deg, w.st,
-        wires.st.directionCi95_deg, wires.rms_mm);
+        fit.st.directionCi95_deg, fit.rms_mm, fit.diagnostics.serialCorrelation, w.tc,
+        wires.tc.directionCi95_deg, w.st, wires.st.directionCi95_deg, wires.rms_mm,
+        wires.diagnostics.serialCorrelation);
   }
   std::printf(
       "RMS over %d seeds: fused TC %.3f ST %.3f deg; wires only TC %.3f ST %.3f deg (fused/wires "
@@ -204,7 +207,7 @@ TEST(ImuFusionStudy, AxisErrorWithAndWithoutTheFusedRotation) {
       seeds, rms(tc), rms(st), rms(wiresTc), rms(wiresSt), rms(tc) / rms(wiresTc),
       rms(st) / rms(wiresSt));
   EXPECT_LT(rms(rmsFused), 0.7 * rms(rmsWires));
-  for (const double r : ciRatio) EXPECT_LT(r, 0.7);
+  for (const double r : ciRatio) EXPECT_GT(r, 0.85);
 }
 
 }  // namespace

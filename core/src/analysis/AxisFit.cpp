@@ -11,6 +11,7 @@
 #include "analysis/ParallelFor.h"
 #include "analysis/PoeBootstrap.h"
 #include "analysis/PoeSolver.h"
+#include "analysis/SerialCorrelation.h"
 #include "turmell/analysis/AnatomicalAngles.h"
 #include "turmell/geometry/Units.h"
 #include "turmell/kinematics/AnkleModel.h"
@@ -669,12 +670,12 @@ FitResult fitPoe(const std::vector<LabelledPose>& poses, const FitOptions& o,
   detail::checkResiduals(result, poses, fin.residualNorms, robustScale, o);
   // σ² from the residuals of the samples the loss keeps (all of them without it), over their
   // degrees of freedom.
+  std::vector<bool> down(poses.size(), false);
+  for (int i : result.diagnostics.downweighted) down[static_cast<std::size_t>(i)] = true;
   double variance = 0.0;
   if (o.noise_mm) {
     variance = (*o.noise_mm) * (*o.noise_mm);
   } else {
-    std::vector<bool> down(poses.size(), false);
-    for (int i : result.diagnostics.downweighted) down[static_cast<std::size_t>(i)] = true;
     double sum = 0.0, m = 0.0, n = 17.0 + 3.0 * static_cast<double>(fin.offsets_mm.size());
     for (std::size_t i = 0; i < poses.size(); ++i) {
       if (down[i]) continue;
@@ -685,18 +686,31 @@ FitResult fitPoe(const std::vector<LabelledPose>& poses, const FitOptions& o,
     variance = sum / std::max(m - n, 1.0);
   }
   result.sigma_mm = std::sqrt(variance);
+  // Neighbouring samples' residuals are alike (the device's EWMA, slow misfit): the axes'
+  // covariance is widened by the residuals' integrated autocorrelation time τ, measured per
+  // trial in capture order (SerialCorrelation.h). A sample's own θ, and so the ROM's interval,
+  // keeps σ²: its noise is that one sample's, smoothed or not.
+  std::vector<detail::ResidualRun> runs;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    if (i == 0 || poses[i].trial != poses[i - 1].trial) runs.emplace_back();
+    runs.back().push_back(down[i] ? Eigen::Matrix<double, 9, 1>::Zero() : fin.residuals[i]);
+  }
+  const double tau =
+      o.serialCorrelation.value_or(o.noise_mm ? 1.0 : detail::integratedAutocorrelationTime(runs));
+  result.diagnostics.serialCorrelation = tau;
+  const double axisVariance = variance * tau;
 
   result.tc = describeAxis(result.model.tc, o.tcReference);
   result.st = describeAxis(result.model.st, o.stReference);
   fillRanges(result, poses);
   const bool haveCi = fin.covarianceOk;
   if (haveCi) {
-    result.tc.directionCovariance_rad2 = variance * fin.tcDirectionCov;
-    result.st.directionCovariance_rad2 = variance * fin.stDirectionCov;
+    result.tc.directionCovariance_rad2 = axisVariance * fin.tcDirectionCov;
+    result.st.directionCovariance_rad2 = axisVariance * fin.stDirectionCov;
     result.tc.directionTangentBasis = s1 * fin.tcDirectionBasis;  // follows the orientation
     result.st.directionTangentBasis = s2 * fin.stDirectionBasis;
-    result.tc.pointCovariance_mm2 = variance * fin.tcPointCov;
-    result.st.pointCovariance_mm2 = variance * fin.stPointCov;
+    result.tc.pointCovariance_mm2 = axisVariance * fin.tcPointCov;
+    result.st.pointCovariance_mm2 = axisVariance * fin.stPointCov;
     for (AxisEstimate* a : {&result.tc, &result.st}) {
       a->directionCi95_deg = radToDeg(radius95(a->directionCovariance_rad2));
       a->pointCi95_mm = radius95(a->pointCovariance_mm2);
@@ -739,7 +753,11 @@ FitResult fitPoe(const std::vector<LabelledPose>& poses, const FitOptions& o,
                              o.bootstrapReplicates, o.seed, keepGoing);
     if (wasCancelled) return cancelled();
     if (spread) {
-      auto widen = [](AxisEstimate& a, double direction_deg, double point_mm) {
+      // The replicates draw independent noise: their spread is widened by √τ as the
+      // covariance is.
+      auto widen = [tau](AxisEstimate& a, double direction_deg, double point_mm) {
+        direction_deg *= std::sqrt(tau);
+        point_mm *= std::sqrt(tau);
         if (direction_deg > a.directionCi95_deg || point_mm > a.pointCi95_mm)
           a.ciFromBootstrap = true;
         a.directionCi95_deg = std::max(a.directionCi95_deg, direction_deg);
@@ -866,6 +884,8 @@ FitResult fitAnkleAxes(const std::vector<LabelledPose>& poses, const FitOptions&
   }
   FitOptions mapOptions = o;
   mapOptions.noise_mm = sigma;
+  mapOptions.serialCorrelation =
+      o.serialCorrelation.value_or(dataOnly->diagnostics.serialCorrelation);
   mapOptions.progress = half(0.5);
   FitResult map = fitPoe(poses, mapOptions, &terms, extra);
   if (!map.ok()) return map;

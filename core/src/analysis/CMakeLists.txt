@@ -17,6 +17,7 @@ target_sources(turmell_core PRIVATE
   PortableNormal.h
   PoeResidual.h
   PoeResidual.cpp
+  SerialCorrelation.cpp
   PoeSolver.h
   PoeSolver.cpp
   ${PROJECT_SOURCE_DIR}/core/include/turmell/analysis/SolverLogging.h

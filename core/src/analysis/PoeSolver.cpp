@@ -401,10 +401,10 @@ PoeSolveOutput solvePoe(const PoeSolveInput& in) {
     problem.Evaluate(eval, &cost, &r, nullptr, nullptr);
     out.sumSquares = 2.0 * cost;
     out.residualNorms.resize(in.indices.size());
+    out.residuals.resize(in.indices.size());
     for (std::size_t i = 0; i < in.indices.size(); ++i) {
-      double s = 0.0;
-      for (std::size_t k = 0; k < 9; ++k) s += r[9 * i + k] * r[9 * i + k];
-      out.residualNorms[i] = std::sqrt(s);
+      out.residuals[i] = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(r.data() + 9 * i);
+      out.residualNorms[i] = out.residuals[i].norm();
     }
   }
 

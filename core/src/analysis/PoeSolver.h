@@ -53,6 +53,7 @@ struct PoeSolveOutput {
   double sumSquares = 0.0;  // Σ r² without the loss
   // ‖r‖ of each index's 9-vector residual without the loss (mm, or whitened), per index.
   std::vector<double> residualNorms;
+  std::vector<Eigen::Matrix<double, 9, 1>> residuals;  // the 9-vectors themselves, per index
   int residualCount = 0;
   int tangentParameterCount = 0;
   int iterations = 0;

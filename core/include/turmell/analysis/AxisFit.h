@@ -73,6 +73,10 @@ struct FitOptions {
   int circleBootstrap = 100;
   // σ of each coordinate, when known. Empty: estimated from the residuals of the fit.
   std::optional<double> noise_mm;
+  // The residuals' integrated autocorrelation time τ the axes' covariance is widened by
+  // (FitDiagnostics::serialCorrelation), when known. Empty: measured from the residuals when σ
+  // is, and 1 when noise_mm is given (a known σ is taken to be that of independent samples).
+  std::optional<double> serialCorrelation;
   Eigen::Vector3d tcReference = Eigen::Vector3d::UnitY();
   Eigen::Vector3d stReference = Eigen::Vector3d::UnitX();
   // Identifiability rule: an axis is reported identifiable only if the motion about it spans at
@@ -210,11 +214,14 @@ struct SolverReport {
 
 // What the fit's residuals and the multi-start say about the whole fit.
 struct FitDiagnostics {
-  double axisSeparation_deg = 0.0;      // angle between the fitted axes (0–90°)
-  double trialSeparation_deg = 0.0;     // between the trials' principal rotations (model-free)
-  double angleCorrelation = 0.0;        // corr(θ1, θ2) over the moving samples
-  double robustSigma_mm = 0.0;          // σ per coordinate from the median residual
-  double robustScale_mm = 0.0;          // the Cauchy scale used; 0 without the robust loss
+  double axisSeparation_deg = 0.0;   // angle between the fitted axes (0–90°)
+  double trialSeparation_deg = 0.0;  // between the trials' principal rotations (model-free)
+  double angleCorrelation = 0.0;     // corr(θ1, θ2) over the moving samples
+  double robustSigma_mm = 0.0;       // σ per coordinate from the median residual
+  double robustScale_mm = 0.0;       // the Cauchy scale used; 0 without the robust loss
+  // The residuals' integrated autocorrelation time τ ≥ 1 (PoE): the axes' covariance is σ² τ
+  // (JᵀJ)⁻¹ because neighbouring samples are not independent; about 7 for the device's EWMA.
+  double serialCorrelation = 1.0;
   std::vector<int> downweighted;        // input indices (0-based) of samples weighted below ½
   bool residualFlagged = false;         // RMS above the device's noise or heavy-tailed
   QString residualWarning;              // one line when flagged
