@@ -1,5 +1,8 @@
 #include "turmell/analysis/CircleFit.h"
 
+#include <ceres/tiny_solver.h>
+#include <ceres/tiny_solver_autodiff_function.h>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cassert>
@@ -21,6 +24,28 @@ double circleRms(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector
   for (const Eigen::Vector2d& p : points) sum += std::pow((p - c).norm() - r, 2);
   return std::sqrt(sum / static_cast<double>(points.size()));
 }
+
+// Each point's distance from the circle (centre x, y and radius, mm), the residual of the
+// geometric fit. A point on the centre has no radial direction; its residual is −r there.
+struct RadialDistances {
+  const std::vector<Eigen::Vector2d>& points;
+
+  int NumResiduals() const { return static_cast<int>(points.size()); }
+
+  template <typename T>
+  bool operator()(const T* circle, T* residual) const {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const T dx = T(points[i].x()) - circle[0];
+      const T dy = T(points[i].y()) - circle[1];
+      const T squared = dx * dx + dy * dy;
+      residual[i] = (squared > T(1e-24) ? sqrt(squared) : T(0)) - circle[2];
+    }
+    return true;
+  }
+};
+
+using RadialDistancesFunction =
+    ceres::TinySolverAutoDiffFunction<RadialDistances, Eigen::Dynamic, 3>;
 
 }  // namespace
 
@@ -74,47 +99,17 @@ std::optional<Circle2> fitCircleKasa(const std::vector<Eigen::Vector2d>& points)
 std::optional<Circle2> fitCircleGeometric(const std::vector<Eigen::Vector2d>& points,
                                           const Circle2& start, int maxIterations) {
   if (points.size() < 3) return std::nullopt;
+  const RadialDistances distances{points};
+  const RadialDistancesFunction function(distances);
+  ceres::TinySolver<RadialDistancesFunction> solver;
+  solver.options.max_num_iterations = maxIterations;
+  solver.options.gradient_tolerance = 1e-12;
+  solver.options.parameter_tolerance = 1e-12;
+  solver.options.function_tolerance = 1e-15;
+  solver.options.cost_threshold = 0.0;  // exact data: iterate to rounding, not to ε
   Eigen::Vector3d x(start.centre_mm.x(), start.centre_mm.y(), start.radius_mm);
-  auto cost = [&](const Eigen::Vector3d& q) {
-    double s = 0.0;
-    for (const Eigen::Vector2d& p : points) s += std::pow((p - q.head<2>()).norm() - q(2), 2);
-    return s;
-  };
-  double f = cost(x);
-  double lambda = 1e-3;
-  for (int it = 0; it < maxIterations; ++it) {
-    Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
-    for (const Eigen::Vector2d& p : points) {
-      const Eigen::Vector2d d = p - x.head<2>();
-      const double rho = d.norm();
-      if (rho < 1e-12) continue;  // a point at the centre has no defined radial direction
-      const Eigen::Vector3d J(-d.x() / rho, -d.y() / rho, -1.0);
-      JtJ += J * J.transpose();
-      Jtr += J * (rho - x(2));
-    }
-    bool accepted = false;
-    for (int tries = 0; tries < 20 && !accepted; ++tries) {
-      Eigen::Matrix3d H = JtJ;
-      H.diagonal() *= 1.0 + lambda;
-      const Eigen::Vector3d step = -H.ldlt().solve(Jtr);
-      const Eigen::Vector3d candidate = x + step;
-      const double fc = cost(candidate);
-      if (std::isfinite(fc) && fc <= f) {
-        const bool small = step.norm() < 1e-12 * (1.0 + x.norm());
-        x = candidate;
-        const double previous = f;
-        f = fc;
-        lambda = std::max(lambda / 10.0, 1e-12);
-        accepted = true;
-        if (small || previous - f <= 1e-15 * (1.0 + previous)) it = maxIterations;
-      } else {
-        lambda *= 10.0;
-      }
-    }
-    if (!accepted) break;
-  }
-  if (!std::isfinite(f) || !(x(2) > 0.0)) return std::nullopt;
+  const auto& summary = solver.Solve(function, &x);
+  if (!std::isfinite(summary.final_cost) || !x.allFinite() || !(x(2) > 0.0)) return std::nullopt;
   Circle2 circle;
   circle.centre_mm = x.head<2>();
   circle.radius_mm = x(2);

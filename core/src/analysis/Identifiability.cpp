@@ -144,6 +144,10 @@ double robustSigma(const std::vector<LabelledPose>& poses, const std::vector<dou
   return std::sqrt(median(std::move(squares)) / kChi2Median7);
 }
 
+// Below a nanometre-scale RMS the residuals of exact data are rounding, whose shape says
+// nothing about outliers (the solvers stop wherever the last step no longer helps).
+constexpr double kRoundingResidual_mm = 1e-6;
+
 void checkResiduals(FitResult& r, const std::vector<LabelledPose>& poses,
                     const std::vector<double>& norms, double robustScale_mm, const FitOptions& o) {
   FitDiagnostics& d = r.diagnostics;
@@ -173,7 +177,8 @@ void checkResiduals(FitResult& r, const std::vector<LabelledPose>& poses,
     d.residualWarning =
         QStringLiteral("RMS residual %1 mm is above the device's noise (at most %2 mm expected)")
             .arg(num(r.rms_mm, 2), num(o.maxRms_mm, 1));
-  } else if (std::isfinite(expected) && r.rms_mm > o.heavyTailRatio * expected) {
+  } else if (std::isfinite(expected) && r.rms_mm > kRoundingResidual_mm &&
+             r.rms_mm > o.heavyTailRatio * expected) {
     d.residualFlagged = true;
     d.residualWarning = QStringLiteral(
                             "RMS residual %1 is %2× what the median residual predicts (%3): "

@@ -1,10 +1,13 @@
 #include "turmell/analysis/Manifold.h"
 
+#include <ceres/tiny_solver.h>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <optional>
 
 #include "turmell/geometry/Units.h"
 
@@ -40,89 +43,85 @@ double chartPathLength(const TwoAxisModel& model, const std::vector<Eigen::Vecto
   return length;
 }
 
+namespace {
+
+// A chain of nodes on the manifold from `from` to `to` (chart, degrees): residual k is the chord
+// p(node k+1) − p(node k) between the platform centres (mm); the unknowns are the interior nodes,
+// two angles each. Σ‖chord‖² is least for evenly spaced nodes along a shortest path: the
+// discrete geodesic. The Jacobian is the model's centre Jacobian, in closed form.
+struct ChainChords {
+  using Scalar = double;
+  enum { NUM_RESIDUALS = Eigen::Dynamic, NUM_PARAMETERS = Eigen::Dynamic };
+
+  const TwoAxisModel& model;
+  Eigen::Vector2d from, to;
+  int segments = 2;
+
+  int NumResiduals() const { return 3 * segments; }
+  int NumParameters() const { return 2 * (segments - 1); }
+
+  Eigen::Vector2d node(const double* interior, int k) const {
+    if (k == 0) return from;
+    if (k == segments) return to;
+    return Eigen::Vector2d(interior[2 * (k - 1)], interior[2 * (k - 1) + 1]);
+  }
+
+  bool operator()(const double* interior, double* residuals, double* jacobian) const {
+    const int rows = NumResiduals();
+    Eigen::Map<Eigen::VectorXd> r(residuals, rows);
+    std::optional<Eigen::Map<Eigen::MatrixXd>> J;
+    if (jacobian) {
+      J.emplace(jacobian, rows, NumParameters());
+      J->setZero();
+    }
+    Eigen::Vector2d a = node(interior, 0);
+    Eigen::Vector3d pa = model.platformAt(a.x(), a.y()).PM;
+    Eigen::Matrix<double, 3, 2> Ja = model.centreJacobian(a.x(), a.y()) * degToRad(1.0);
+    for (int k = 0; k < segments; ++k) {
+      const Eigen::Vector2d b = node(interior, k + 1);
+      const Eigen::Vector3d pb = model.platformAt(b.x(), b.y()).PM;
+      const Eigen::Matrix<double, 3, 2> Jb = model.centreJacobian(b.x(), b.y()) * degToRad(1.0);
+      r.segment<3>(3 * k) = pb - pa;
+      if (J) {
+        if (k > 0) J->block<3, 2>(3 * k, 2 * (k - 1)) = -Ja;      // node k (node 0 fixed)
+        if (k + 1 < segments) J->block<3, 2>(3 * k, 2 * k) = Jb;  // node k+1 (the last fixed)
+      }
+      pa = pb;
+      Ja = Jb;
+    }
+    return r.allFinite();
+  }
+};
+
+}  // namespace
+
 std::optional<Geodesic> geodesic(const TwoAxisModel& model, const Eigen::Vector2d& from,
                                  const Eigen::Vector2d& to, int segments) {
   assert(segments >= 2);
-  const int n = segments - 1;  // interior nodes, the unknowns
-  std::vector<Eigen::Vector2d> x(static_cast<std::size_t>(segments) + 1);
-  for (int k = 0; k <= segments; ++k)
-    x[static_cast<std::size_t>(k)] = from + (to - from) * (static_cast<double>(k) / segments);
-
-  auto evaluate = [&](const std::vector<Eigen::Vector2d>& nodes, std::vector<Eigen::Vector3d>& p,
-                      std::vector<Eigen::Matrix<double, 3, 2>>* J) {
-    p.resize(nodes.size());
-    if (J) J->resize(nodes.size());
-    for (std::size_t k = 0; k < nodes.size(); ++k) {
-      p[k] = model.platformAt(nodes[k].x(), nodes[k].y()).PM;
-      if (J) (*J)[k] = model.centreJacobian(nodes[k].x(), nodes[k].y()) * degToRad(1.0);
-    }
-    double energy = 0.0;
-    for (std::size_t k = 1; k < nodes.size(); ++k) energy += (p[k] - p[k - 1]).squaredNorm();
-    return energy;
-  };
-
-  std::vector<Eigen::Vector3d> p;
-  std::vector<Eigen::Matrix<double, 3, 2>> J;
-  double energy = evaluate(x, p, &J);
-  double lambda = 1e-4;
-  bool converged = false;
-  for (int it = 0; it < 200 && !converged; ++it) {
-    // Residual k = p[k+1] − p[k]; unknowns are nodes 1..n (2 each).
-    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-    Eigen::VectorXd g = Eigen::VectorXd::Zero(2 * n);
-    for (int k = 0; k < segments; ++k) {
-      const Eigen::Vector3d r = p[static_cast<std::size_t>(k) + 1] - p[static_cast<std::size_t>(k)];
-      const int a = k - 1;  // unknown index of node k (node 0 is fixed)
-      const int b = k;      // unknown index of node k+1 (node `segments` is fixed)
-      const Eigen::Matrix<double, 3, 2> Ja = -J[static_cast<std::size_t>(k)];
-      const Eigen::Matrix<double, 3, 2> Jb = J[static_cast<std::size_t>(k) + 1];
-      if (a >= 0) {
-        H.block<2, 2>(2 * a, 2 * a) += Ja.transpose() * Ja;
-        g.segment<2>(2 * a) += Ja.transpose() * r;
-      }
-      if (b < n) {
-        H.block<2, 2>(2 * b, 2 * b) += Jb.transpose() * Jb;
-        g.segment<2>(2 * b) += Jb.transpose() * r;
-      }
-      if (a >= 0 && b < n) {
-        H.block<2, 2>(2 * a, 2 * b) += Ja.transpose() * Jb;
-        H.block<2, 2>(2 * b, 2 * a) += Jb.transpose() * Ja;
-      }
-    }
-    bool accepted = false;
-    for (int tries = 0; tries < 15 && !accepted; ++tries) {
-      Eigen::MatrixXd Hd = H;
-      Hd.diagonal() *= 1.0 + lambda;
-      const Eigen::VectorXd step = -Hd.ldlt().solve(g);
-      if (!step.allFinite()) {
-        lambda *= 10.0;
-        continue;
-      }
-      std::vector<Eigen::Vector2d> xc = x;
-      for (int i = 0; i < n; ++i) xc[static_cast<std::size_t>(i) + 1] += step.segment<2>(2 * i);
-      std::vector<Eigen::Vector3d> pc;
-      std::vector<Eigen::Matrix<double, 3, 2>> Jc;
-      const double ec = evaluate(xc, pc, &Jc);
-      if (std::isfinite(ec) && ec <= energy) {
-        converged = step.lpNorm<Eigen::Infinity>() < 1e-10 || energy - ec <= 1e-15 * energy;
-        x = std::move(xc);
-        p = std::move(pc);
-        J = std::move(Jc);
-        energy = ec;
-        lambda = std::max(lambda / 10.0, 1e-12);
-        accepted = true;
-      } else {
-        lambda *= 10.0;
-      }
-    }
-    if (!accepted) converged = true;  // no descent left at working precision
-  }
-  if (!std::isfinite(energy)) return std::nullopt;
+  const ChainChords chords{model, from, to, segments};
+  // Start: evenly spaced on the chart's straight line.
+  Eigen::VectorXd x(chords.NumParameters());
+  for (int k = 1; k < segments; ++k)
+    x.segment<2>(2 * (k - 1)) = from + (to - from) * (static_cast<double>(k) / segments);
+  ceres::TinySolver<ChainChords> solver;
+  solver.options.max_num_iterations = 200;
+  solver.options.gradient_tolerance = 1e-12;
+  solver.options.parameter_tolerance = 1e-12;
+  solver.options.function_tolerance = 1e-15;
+  solver.options.cost_threshold = 0.0;  // exact data: iterate to rounding, not to ε
+  const auto& summary = solver.Solve(chords, &x);
+  if (!std::isfinite(summary.final_cost) || !x.allFinite()) return std::nullopt;
   Geodesic out;
-  out.chart_deg = x;
-  out.points_mm = p;
-  for (std::size_t k = 1; k < p.size(); ++k) out.length_mm += (p[k] - p[k - 1]).norm();
-  out.converged = converged;
+  out.chart_deg.resize(static_cast<std::size_t>(segments) + 1);
+  out.points_mm.resize(out.chart_deg.size());
+  for (int k = 0; k <= segments; ++k) {
+    const Eigen::Vector2d n = chords.node(x.data(), k);
+    out.chart_deg[static_cast<std::size_t>(k)] = n;
+    out.points_mm[static_cast<std::size_t>(k)] = model.platformAt(n.x(), n.y()).PM;
+  }
+  for (std::size_t k = 1; k < out.points_mm.size(); ++k)
+    out.length_mm += (out.points_mm[k] - out.points_mm[k - 1]).norm();
+  out.converged = summary.status != ceres::TinySolver<ChainChords>::HIT_MAX_ITERATIONS;
   return out;
 }
 

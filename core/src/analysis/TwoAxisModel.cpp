@@ -1,9 +1,14 @@
 #include "turmell/analysis/TwoAxisModel.h"
 
+#include <ceres/tiny_solver.h>
+#include <ceres/tiny_solver_autodiff_function.h>
+
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <array>
 #include <cmath>
 
+#include "analysis/PoeResidual.h"
 #include "turmell/geometry/Units.h"
 #include "turmell/kinematics/Twist.h"
 
@@ -42,25 +47,47 @@ geometry::Line TwoAxisModel::stAxisAt(double theta1_deg) const {
 
 namespace {
 
-// Points after g(θ) and their derivatives with respect to θ1, θ2 (radians).
-struct PointsAndJacobian {
-  std::array<Eigen::Vector3d, 3> p;
-  std::array<Eigen::Matrix<double, 3, 2>, 3> J;
+// Where the model puts the three platform vertices at (θ1, θ2) (radians), minus where they were
+// observed: nine coordinates in mm, the residual of inverse kinematics. The two rotations are the
+// PoE fit's own (rotateAbout, eq. 29), differentiated by Ceres.
+struct VertexMismatch {
+  std::array<double, 3> w1, q1, w2, q2;
+  std::array<double, 9> neutral, observed;
+
+  VertexMismatch(const TwoAxisModel& m, const kinematics::PlatformPoints& seen) {
+    const auto put = [](const Eigen::Vector3d& v, double* out) {
+      for (int k = 0; k < 3; ++k) out[k] = v[k];
+    };
+    put(m.tc.direction.normalized(), w1.data());
+    put(m.tc.point_mm, q1.data());
+    put(m.st.direction.normalized(), w2.data());
+    put(m.st.point_mm, q2.data());
+    const std::array<const Eigen::Vector3d*, 3> x0{&m.neutral.A, &m.neutral.B, &m.neutral.C};
+    const std::array<const Eigen::Vector3d*, 3> x{&seen.A, &seen.B, &seen.C};
+    for (int v = 0; v < 3; ++v) {
+      put(*x0[static_cast<std::size_t>(v)], neutral.data() + 3 * v);
+      put(*x[static_cast<std::size_t>(v)], observed.data() + 3 * v);
+    }
+  }
+
+  template <typename T>
+  bool operator()(const T* theta, T* residual) const {
+    const auto cast = [](const std::array<double, 3>& a) {
+      return std::array<T, 3>{T(a[0]), T(a[1]), T(a[2])};
+    };
+    const auto W1 = cast(w1), Q1 = cast(q1), W2 = cast(w2), Q2 = cast(q2);
+    for (int v = 0; v < 3; ++v) {
+      const T X0[3] = {T(neutral[3 * v]), T(neutral[3 * v + 1]), T(neutral[3 * v + 2])};
+      T u[3], p[3];
+      detail::rotateAbout(W2.data(), Q2.data(), theta[1], X0, u);
+      detail::rotateAbout(W1.data(), Q1.data(), theta[0], u, p);
+      for (int k = 0; k < 3; ++k) residual[3 * v + k] = p[k] - T(observed[3 * v + k]);
+    }
+    return true;
+  }
 };
 
-PointsAndJacobian evaluate(const TwoAxisModel& m, const std::array<Eigen::Vector3d, 3>& X0,
-                           double t1_rad, double t2_rad) {
-  const Eigen::Isometry3d g1 = kinematics::Twist::revolute(m.tc).exp(t1_rad);
-  const Eigen::Isometry3d g2 = kinematics::Twist::revolute(m.st).exp(t2_rad);
-  PointsAndJacobian out;
-  for (int i = 0; i < 3; ++i) {
-    const Eigen::Vector3d u = g2 * X0[i];
-    out.p[i] = g1 * u;
-    out.J[i].col(0) = m.tc.direction.cross(out.p[i] - m.tc.point_mm);
-    out.J[i].col(1) = g1.linear() * m.st.direction.cross(u - m.st.point_mm);
-  }
-  return out;
-}
+using InverseKinematicsFunction = ceres::TinySolverAutoDiffFunction<VertexMismatch, 9, 2>;
 
 }  // namespace
 
@@ -79,48 +106,19 @@ Eigen::Matrix<double, 3, 2> TwoAxisModel::centreJacobian(double theta1_deg,
 std::optional<JointAngles> inverseKinematics(const TwoAxisModel& model,
                                              const kinematics::PlatformPoints& observed,
                                              const Eigen::Vector2d& start_deg) {
-  const std::array<Eigen::Vector3d, 3> X0{model.neutral.A, model.neutral.B, model.neutral.C};
-  const std::array<Eigen::Vector3d, 3> obs{observed.A, observed.B, observed.C};
-  auto cost = [&](const PointsAndJacobian& e) {
-    double s = 0.0;
-    for (int i = 0; i < 3; ++i) s += (e.p[i] - obs[i]).squaredNorm();
-    return s;
-  };
+  const VertexMismatch mismatch(model, observed);
+  const InverseKinematicsFunction function(mismatch);
+  ceres::TinySolver<InverseKinematicsFunction> solver;
+  solver.options.max_num_iterations = 60;
+  solver.options.gradient_tolerance = 1e-12;
+  solver.options.parameter_tolerance = 1e-12;
+  solver.options.function_tolerance = 1e-14;
+  solver.options.cost_threshold = 0.0;  // exact data: iterate to rounding, not to ε
   auto solveFrom = [&](Eigen::Vector2d x) -> std::optional<std::pair<Eigen::Vector2d, double>> {
-    PointsAndJacobian e = evaluate(model, X0, x(0), x(1));
-    double f = cost(e);
-    double lambda = 1e-6;
-    for (int it = 0; it < 60; ++it) {
-      Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
-      Eigen::Vector2d g = Eigen::Vector2d::Zero();
-      for (int i = 0; i < 3; ++i) {
-        H += e.J[i].transpose() * e.J[i];
-        g += e.J[i].transpose() * (e.p[i] - obs[i]);
-      }
-      bool accepted = false;
-      for (int tries = 0; tries < 12 && !accepted; ++tries) {
-        Eigen::Matrix2d Hd = H;
-        Hd.diagonal() *= 1.0 + lambda;
-        const Eigen::Vector2d step = -Hd.ldlt().solve(g);
-        const Eigen::Vector2d xc = x + step;
-        PointsAndJacobian ec = evaluate(model, X0, xc(0), xc(1));
-        const double fc = cost(ec);
-        if (std::isfinite(fc) && fc <= f) {
-          const bool done = step.norm() < 1e-12 || f - fc < 1e-14 * (1.0 + f);
-          x = xc;
-          e = ec;
-          f = fc;
-          lambda = std::max(lambda / 10.0, 1e-12);
-          accepted = true;
-          if (done) it = 60;
-        } else {
-          lambda *= 10.0;
-        }
-      }
-      if (!accepted) break;
-    }
-    if (!std::isfinite(f)) return std::nullopt;
-    return std::pair{x, f};
+    const auto& summary = solver.Solve(function, &x);
+    const double sumSquares = 2.0 * summary.final_cost;
+    if (!std::isfinite(sumSquares) || !x.allFinite()) return std::nullopt;
+    return std::pair{x, sumSquares};
   };
   std::optional<std::pair<Eigen::Vector2d, double>> best;
   for (const Eigen::Vector2d& s : {Eigen::Vector2d(degToRad(start_deg(0)), degToRad(start_deg(1))),
@@ -138,19 +136,11 @@ std::optional<JointAngles> inverseKinematics(const TwoAxisModel& model,
 
 Eigen::Isometry3d registerPoints(const kinematics::PlatformPoints& from,
                                  const kinematics::PlatformPoints& to) {
-  const std::array<Eigen::Vector3d, 3> a{from.A, from.B, from.C};
-  const std::array<Eigen::Vector3d, 3> b{to.A, to.B, to.C};
-  const Eigen::Vector3d ca = (a[0] + a[1] + a[2]) / 3.0;
-  const Eigen::Vector3d cb = (b[0] + b[1] + b[2]) / 3.0;
-  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-  for (int i = 0; i < 3; ++i) H += (a[i] - ca) * (b[i] - cb).transpose();
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-  if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0) D(2, 2) = -1.0;
-  const Eigen::Matrix3d R = svd.matrixV() * D * svd.matrixU().transpose();
+  Eigen::Matrix3d src, dst;
+  src << from.A, from.B, from.C;
+  dst << to.A, to.B, to.C;
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = R;
-  T.translation() = cb - R * ca;
+  T.matrix() = Eigen::umeyama(src, dst, false);  // Kabsch: rotation and translation, no scale
   return T;
 }
 

@@ -35,8 +35,9 @@ struct Circle2 {
 // arcs. No value for fewer than three points or collinear points.
 std::optional<Circle2> fitCircleKasa(const std::vector<Eigen::Vector2d>& points_mm);
 
-// Orthogonal-distance (geometric) fit minimising Σ(|p − c| − r)² by Levenberg–Marquardt from
-// `start`. No value when it fails to converge to a finite circle.
+// Orthogonal-distance (geometric) fit minimising Σ(|p − c| − r)² by Levenberg–Marquardt
+// (ceres::TinySolver, automatic derivatives) from `start`. No value when it fails to converge to a
+// finite circle.
 std::optional<Circle2> fitCircleGeometric(const std::vector<Eigen::Vector2d>& points_mm,
                                           const Circle2& start, int maxIterations = 100);
 

@@ -47,7 +47,8 @@ struct Geodesic {
 
 // The shortest path on the centre surface between two chart points: the discrete path of
 // `segments` chords whose energy Σ|PM(x_{k+1}) − PM(x_k)|² is minimal (its stationary points
-// are geodesics traversed at constant speed), by Gauss–Newton from the straight chart line.
+// are geodesics traversed at constant speed), by ceres::TinySolver (Levenberg–Marquardt) from
+// the straight chart line.
 // No value when the solve fails. Precondition: segments ≥ 2.
 std::optional<Geodesic> geodesic(const TwoAxisModel& model, const Eigen::Vector2d& from_deg,
                                  const Eigen::Vector2d& to_deg, int segments = 64);

@@ -37,15 +37,15 @@ struct JointAngles {
 };
 
 // Inverse kinematics: the (θ1, θ2) whose platform is closest, in least squares over the three
-// vertices, to `observed` (A, B, C used; PM ignored). Gauss–Newton with damping from `start`
-// (degrees) and from (0, 0); the better answer is returned. No value if neither converges to
-// a finite answer.
+// vertices, to `observed` (A, B, C used; PM ignored). ceres::TinySolver (Levenberg–Marquardt)
+// from `start` (degrees) and from (0, 0); the better answer is returned. No value if neither
+// converges to a finite answer.
 std::optional<JointAngles> inverseKinematics(const TwoAxisModel& model,
                                              const kinematics::PlatformPoints& observed,
                                              const Eigen::Vector2d& start_deg = {0.0, 0.0});
 
 // Rigid transform (rotation, translation) taking the points `from` onto `to` in least squares
-// (Kabsch). Precondition: three non-collinear points each.
+// (Kabsch, by Eigen::umeyama without scale). Precondition: three non-collinear points each.
 Eigen::Isometry3d registerPoints(const kinematics::PlatformPoints& from,
                                  const kinematics::PlatformPoints& to);
 
