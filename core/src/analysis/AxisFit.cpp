@@ -13,6 +13,7 @@
 #include "analysis/PoeSolver.h"
 #include "analysis/SerialCorrelation.h"
 #include "turmell/analysis/AnatomicalAngles.h"
+#include "turmell/geometry/TangentBasis.h"
 #include "turmell/geometry/Units.h"
 #include "turmell/kinematics/AnkleModel.h"
 #include "turmell/kinematics/Twist.h"
@@ -278,14 +279,6 @@ std::vector<int> evenSubsample(const std::vector<int>& all, int count) {
 
 constexpr int kMinBootstrap = 10;
 
-// A tangent basis (t1, t2) of the unit direction w.
-std::pair<Eigen::Vector3d, Eigen::Vector3d> tangentBasis(const Eigen::Vector3d& w) {
-  const Eigen::Vector3d seed =
-      std::abs(w.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d t1 = (seed - w * w.dot(seed)).normalized();
-  return {t1, w.cross(t1)};
-}
-
 // The circle method's confidences by a seeded bootstrap: each movement trial's samples are
 // resampled with replacement (the neutral pose kept), both axes refitted, and the spread of the
 // replicates' directions (in a tangent basis of the estimate, rad²) and sagittal points (x, z;
@@ -350,7 +343,7 @@ bool bootstrapCircles(FitResult& r, const std::vector<LabelledPose>& poses, cons
     rep.usable = true;
     for (int k = 0; k < 2; ++k) {
       const Eigen::Vector3d w = estimate[std::size_t(k)]->line.direction;
-      const auto [t1, t2] = tangentBasis(w);
+      const auto [t1, t2] = geometry::tangentBasis(w);
       const Eigen::Vector3d v =
           oriented(axes[std::size_t(k)].line.direction, reference[std::size_t(k)]);
       rep.direction[std::size_t(k)] =
@@ -388,7 +381,7 @@ bool bootstrapCircles(FitResult& r, const std::vector<LabelledPose>& poses, cons
   for (int k = 0; k < 2; ++k) {
     AxisEstimate& a = *axes[std::size_t(k)];
     a.directionCovariance_rad2 = covariance(spread[std::size_t(k)].direction);
-    const auto [t1, t2] = tangentBasis(a.line.direction);
+    const auto [t1, t2] = geometry::tangentBasis(a.line.direction);
     a.directionTangentBasis << t1, t2;
     a.pointCovariance_mm2 = covariance(spread[std::size_t(k)].point);
     a.directionCi95_deg = radToDeg(radius95(a.directionCovariance_rad2));

@@ -17,7 +17,9 @@ target_sources(turmell_core PRIVATE
   PortableNormal.h
   PoeResidual.h
   PoeResidual.cpp
+  SerialCorrelation.h
   SerialCorrelation.cpp
+  TinySolverOptions.h
   PoeSolver.h
   PoeSolver.cpp
   ${PROJECT_SOURCE_DIR}/core/include/turmell/analysis/SolverLogging.h

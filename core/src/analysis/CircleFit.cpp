@@ -8,16 +8,11 @@
 #include <cassert>
 #include <cmath>
 
+#include "analysis/TinySolverOptions.h"
+#include "turmell/geometry/TangentBasis.h"
+
 namespace turmell::analysis {
 namespace {
-
-// An orthonormal pair (u, v) with u × v = n.
-std::pair<Eigen::Vector3d, Eigen::Vector3d> planeBasis(const Eigen::Vector3d& n) {
-  const Eigen::Vector3d seed =
-      std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d u = (seed - n * n.dot(seed)).normalized();
-  return {u, n.cross(u)};
-}
 
 double circleRms(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& c, double r) {
   double sum = 0.0;
@@ -102,11 +97,7 @@ std::optional<Circle2> fitCircleGeometric(const std::vector<Eigen::Vector2d>& po
   const RadialDistances distances{points};
   const RadialDistancesFunction function(distances);
   ceres::TinySolver<RadialDistancesFunction> solver;
-  solver.options.max_num_iterations = maxIterations;
-  solver.options.gradient_tolerance = 1e-12;
-  solver.options.parameter_tolerance = 1e-12;
-  solver.options.function_tolerance = 1e-15;
-  solver.options.cost_threshold = 0.0;  // exact data: iterate to rounding, not to ε
+  detail::iterateToRounding(solver, maxIterations);
   Eigen::Vector3d x(start.centre_mm.x(), start.centre_mm.y(), start.radius_mm);
   const auto& summary = solver.Solve(function, &x);
   if (!std::isfinite(summary.final_cost) || !x.allFinite() || !(x(2) > 0.0)) return std::nullopt;
@@ -121,7 +112,7 @@ std::optional<Circle3> fitCircle3d(const std::vector<Eigen::Vector3d>& points,
                                    CircleMethod method) {
   const std::optional<PlaneFit> plane = fitPlaneTls(points);
   if (!plane) return std::nullopt;
-  const auto [u, v] = planeBasis(plane->normal);
+  const auto [u, v] = geometry::tangentBasis(plane->normal);  // u × v = n
   std::vector<Eigen::Vector2d> flat;
   flat.reserve(points.size());
   for (const Eigen::Vector3d& p : points) {

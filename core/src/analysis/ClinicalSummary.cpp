@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "turmell/geometry/TangentBasis.h"
 #include "turmell/geometry/Units.h"
 
 namespace turmell::analysis {
@@ -66,12 +67,10 @@ std::pair<AngleValue, AngleValue> axisAnglesFromCovariance(
     const Eigen::Vector3d& direction_base, const std::optional<Eigen::Matrix3d>& covariance_rad2,
     bool tc, const AnatomicalOptions& options) {
   const Eigen::Vector3d d = direction_base.normalized();
-  // Any unit vector not along d completes an orthonormal tangent basis.
-  const Eigen::Vector3d seed =
-      std::abs(d.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  // Any orthonormal tangent basis will do: the angles' covariance does not depend on it.
+  const auto [t1, t2] = geometry::tangentBasis(d);
   Eigen::Matrix<double, 3, 2> B;
-  B.col(0) = d.cross(seed).normalized();
-  B.col(1) = d.cross(B.col(0));
+  B << t1, t2;
   const Eigen::Matrix2d sigma =
       covariance_rad2 ? Eigen::Matrix2d(B.transpose() * *covariance_rad2 * B)
                       : Eigen::Matrix2d::Constant(std::numeric_limits<double>::quiet_NaN());

@@ -2,7 +2,9 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <tuple>
 
+#include "turmell/geometry/TangentBasis.h"
 #include "turmell/geometry/Units.h"
 #include "turmell/kinematics/Twist.h"
 
@@ -17,12 +19,7 @@ constexpr int kGlobals = 17;
 
 struct Basis {
   Eigen::Vector3d e1, e2;
-  explicit Basis(const Eigen::Vector3d& w) {
-    const Eigen::Vector3d seed =
-        std::abs(w.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-    e1 = (seed - w * w.dot(seed)).normalized();
-    e2 = w.cross(e1);
-  }
+  explicit Basis(const Eigen::Vector3d& w) { std::tie(e1, e2) = geometry::tangentBasis(w); }
 };
 
 struct Perturbed {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <optional>
 
+#include "analysis/TinySolverOptions.h"
 #include "turmell/geometry/Units.h"
 
 namespace turmell::analysis {
@@ -104,11 +105,7 @@ std::optional<Geodesic> geodesic(const TwoAxisModel& model, const Eigen::Vector2
   for (int k = 1; k < segments; ++k)
     x.segment<2>(2 * (k - 1)) = from + (to - from) * (static_cast<double>(k) / segments);
   ceres::TinySolver<ChainChords> solver;
-  solver.options.max_num_iterations = 200;
-  solver.options.gradient_tolerance = 1e-12;
-  solver.options.parameter_tolerance = 1e-12;
-  solver.options.function_tolerance = 1e-15;
-  solver.options.cost_threshold = 0.0;  // exact data: iterate to rounding, not to ε
+  detail::iterateToRounding(solver, 200);
   const auto& summary = solver.Solve(chords, &x);
   if (!std::isfinite(summary.final_cost) || !x.allFinite()) return std::nullopt;
   Geodesic out;

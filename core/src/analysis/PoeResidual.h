@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "turmell/geometry/Line.h"
+#include "turmell/geometry/TangentBasis.h"
 
 // The moving-sample residual of the two-axis product-of-exponentials fit (PoeSolver.cpp), private
 // to the area: its definition as a template (the reference, differentiated by Ceres' automatic
@@ -22,11 +23,8 @@ struct AxisChart {
   Eigen::Vector3d ref, e1, e2;
 
   static AxisChart around(const geometry::Line& line) {
-    const Eigen::Vector3d w = line.direction.normalized();
-    const Eigen::Vector3d seed =
-        std::abs(w.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-    const Eigen::Vector3d e1 = (seed - w * w.dot(seed)).normalized();
-    return AxisChart{line.point_mm, e1, w.cross(e1)};
+    const auto [e1, e2] = geometry::tangentBasis(line.direction.normalized());
+    return AxisChart{line.point_mm, e1, e2};
   }
   template <typename T>
   void point(const T* ab, T* q) const {

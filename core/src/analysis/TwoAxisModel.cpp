@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "analysis/PoeResidual.h"
+#include "analysis/TinySolverOptions.h"
 #include "turmell/geometry/Units.h"
 #include "turmell/kinematics/Twist.h"
 
@@ -109,11 +110,7 @@ std::optional<JointAngles> inverseKinematics(const TwoAxisModel& model,
   const VertexMismatch mismatch(model, observed);
   const InverseKinematicsFunction function(mismatch);
   ceres::TinySolver<InverseKinematicsFunction> solver;
-  solver.options.max_num_iterations = 60;
-  solver.options.gradient_tolerance = 1e-12;
-  solver.options.parameter_tolerance = 1e-12;
-  solver.options.function_tolerance = 1e-14;
-  solver.options.cost_threshold = 0.0;  // exact data: iterate to rounding, not to ε
+  detail::iterateToRounding(solver, 60);
   auto solveFrom = [&](Eigen::Vector2d x) -> std::optional<std::pair<Eigen::Vector2d, double>> {
     const auto& summary = solver.Solve(function, &x);
     const double sumSquares = 2.0 * summary.final_cost;

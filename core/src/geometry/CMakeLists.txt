@@ -1,4 +1,5 @@
 target_sources(turmell_core PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/geometry/Units.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/geometry/Line.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/geometry/TangentBasis.h
   Line.cpp)
