@@ -25,8 +25,6 @@ const QColor kBackground(0xf4, 0xf6, 0xf8);
 const QColor kGrid(0x30, 0x30, 0x30, 100);
 const QColor kInk(0x33, 0x33, 0x33);
 
-double degToRad(double deg) { return deg * M_PI / 180.0; }
-
 // 1, 2 or 5 times a power of ten, the largest not above `limit`.
 double roundLength(double limit) {
   if (!(limit > 0.0)) return 0.0;
@@ -132,14 +130,7 @@ void ManifoldSurfaceView::resetView() {
 }
 
 ManifoldSurfaceView::Basis ManifoldSurfaceView::basis() const {
-  const double az = degToRad(m_azimuth_deg), el = degToRad(m_elevation_deg);
-  Basis b;
-  b.toViewer =
-      Eigen::Vector3d(std::cos(el) * std::cos(az), -std::cos(el) * std::sin(az), std::sin(el));
-  // |elevation| ≤ 89°, so toViewer is never parallel to z.
-  b.right = Eigen::Vector3d::UnitZ().cross(b.toViewer).normalized();
-  b.up = b.toViewer.cross(b.right).normalized();
-  return b;
+  return geometry::OrthographicView::at(m_azimuth_deg, m_elevation_deg);  // |elevation| ≤ 89°
 }
 
 double ManifoldSurfaceView::scale() const {

@@ -1,5 +1,6 @@
 target_sources(turmell_core PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/geometry/Units.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/geometry/Line.h
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/geometry/OrthographicView.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/geometry/TangentBasis.h
   Line.cpp)

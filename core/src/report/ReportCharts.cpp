@@ -9,6 +9,7 @@
 
 #include "ChartStyle.h"
 #include "turmell/analysis/Manifold.h"
+#include "turmell/geometry/OrthographicView.h"
 
 namespace turmell::report {
 namespace {
@@ -175,12 +176,8 @@ QImage renderSnapshot(const ReportData& data, const ReportText& t, QSize size) {
   const double unit = size.width() / 480.0;
 
   // Orthographic camera: azimuth 35° from the +x axis towards −y, elevation 22°; base z up.
-  const double az = 35.0 * M_PI / 180.0, el = 22.0 * M_PI / 180.0;
-  const Eigen::Vector3d toViewer(std::cos(el) * std::cos(az), -std::cos(el) * std::sin(az),
-                                 std::sin(el));
-  const Eigen::Vector3d right = Eigen::Vector3d::UnitZ().cross(toViewer).normalized();
-  const Eigen::Vector3d up = toViewer.cross(right).normalized();
-  auto project = [&](const Eigen::Vector3d& q) { return Eigen::Vector2d(q.dot(right), q.dot(up)); };
+  const auto camera = geometry::OrthographicView::at(35.0, 22.0);
+  auto project = [&](const Eigen::Vector3d& q) { return camera.project(q); };
 
   // What is drawn, to fit the view around it.
   const kinematics::PlatformPoints platform =

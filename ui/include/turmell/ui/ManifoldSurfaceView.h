@@ -8,6 +8,7 @@
 #include <array>
 #include <vector>
 
+#include "turmell/geometry/OrthographicView.h"
 #include "turmell/ui/ViewState.h"
 
 QT_BEGIN_NAMESPACE
@@ -79,9 +80,7 @@ class ManifoldSurfaceView : public QWidget {
     Eigen::Vector3d from_base_mm, to_base_mm;
     TrialKind kind = TrialKind::Flexion;
   };
-  struct Basis {
-    Eigen::Vector3d right, up, toViewer;
-  };
+  using Basis = geometry::OrthographicView;
   Basis basis() const;
   double scale() const;  // pixels per mm
   // project() with the basis and scale computed once per paint.
