@@ -3,6 +3,7 @@
 #include <QDateTime>
 #include <QSqlQuery>
 
+#include "Schema.h"
 #include "SqlUtil.h"
 #include "turmell/storage/ContentCheck.h"
 #include "turmell/storage/Database.h"
@@ -10,21 +11,17 @@
 namespace turmell::storage {
 namespace {
 
+// The insert of one sample, its values bound in bindSample's order.
 QString sampleInsertSql() {
-  QString columns = QStringLiteral("trial_id, device_seq, device_time_us, host_time_ms");
-  for (int i = 0; i < 7; ++i) columns += QStringLiteral(", count_%1").arg(i);
-  for (const char* imu : {"imu1", "imu2"})
-    for (const char* q : {"a", "g"})
-      for (const char* axis : {"x", "y", "z"})
-        columns += QStringLiteral(", %1_%2%3_%4")
-                       .arg(QLatin1String(imu), QLatin1String(q), QLatin1String(axis),
-                            QLatin1String(*q == 'a' ? "mps2" : "dps"));
-  columns += QStringLiteral(", raw_frame");
-  const int n = 4 + 7 + 12 + 1;
+  const QStringList columns =
+      QStringList{QStringLiteral("trial_id"), QStringLiteral("device_seq"),
+                  QStringLiteral("device_time_us"), QStringLiteral("host_time_ms")} +
+      schema::sampleCountColumns() + schema::sampleImuColumns() +
+      QStringList{QStringLiteral("raw_frame")};
   QStringList marks;
-  for (int i = 0; i < n; ++i) marks << QStringLiteral("?");
+  for (qsizetype i = 0; i < columns.size(); ++i) marks << QStringLiteral("?");
   return QStringLiteral("INSERT INTO samples (%1) VALUES (%2)")
-      .arg(columns, marks.join(QStringLiteral(", ")));
+      .arg(columns.join(QStringLiteral(", ")), marks.join(QStringLiteral(", ")));
 }
 
 void bindSample(QSqlQuery& q, qint64 trialId, const RawSample& s) {

@@ -5,6 +5,7 @@
 #include <QSqlRecord>
 #include <QSysInfo>
 
+#include "Schema.h"
 #include "SqlUtil.h"
 #include "turmell/io/Text.h"
 #include "turmell/storage/SearchText.h"
@@ -808,12 +809,10 @@ std::vector<RawSample> ClinicalRecords::samples(qint64 trialId) {
   std::vector<RawSample> out;
   QSqlQuery q(m_db.connection());
   q.setForwardOnly(true);
-  q.prepare(QStringLiteral(
-      "SELECT device_seq, device_time_us, host_time_ms, count_0, count_1, count_2, count_3, "
-      "count_4, count_5, count_6, imu1_ax_mps2, imu1_ay_mps2, imu1_az_mps2, imu1_gx_dps, "
-      "imu1_gy_dps, imu1_gz_dps, imu2_ax_mps2, imu2_ay_mps2, imu2_az_mps2, imu2_gx_dps, "
-      "imu2_gy_dps, imu2_gz_dps, raw_frame FROM samples WHERE trial_id = ? ORDER BY device_seq, "
-      "id"));
+  q.prepare(QStringLiteral("SELECT device_seq, device_time_us, host_time_ms, %1, %2, raw_frame "
+                           "FROM samples WHERE trial_id = ? ORDER BY device_seq, id")
+                .arg(schema::sampleCountColumns().join(QStringLiteral(", ")),
+                     schema::sampleImuColumns().join(QStringLiteral(", "))));
   q.addBindValue(trialId);
   if (!readQuery(q)) {
     return out;

@@ -51,16 +51,9 @@ QStringList version1() {
   QString samples = QStringLiteral(
       "CREATE TABLE samples (id {PK}, trial_id BIGINT NOT NULL REFERENCES trials(id) ON DELETE "
       "CASCADE, device_seq BIGINT NOT NULL, device_time_us BIGINT, host_time_ms BIGINT NOT NULL");
-  for (int i = 0; i < 7; ++i) samples += QStringLiteral(", count_%1 INTEGER NOT NULL").arg(i);
-  for (const char* imu : {"imu1", "imu2"}) {
-    for (const char* q : {"a", "g"}) {
-      for (const char* axis : {"x", "y", "z"}) {
-        samples += QStringLiteral(", %1_%2%3_%4 {REAL}")
-                       .arg(QLatin1String(imu), QLatin1String(q), QLatin1String(axis),
-                            QLatin1String(*q == 'a' ? "mps2" : "dps"));
-      }
-    }
-  }
+  for (const QString& c : sampleCountColumns())
+    samples += QStringLiteral(", %1 INTEGER NOT NULL").arg(c);
+  for (const QString& c : sampleImuColumns()) samples += QStringLiteral(", %1 {REAL}").arg(c);
   samples += QStringLiteral(", raw_frame {BLOB})");
 
   return {
@@ -138,13 +131,9 @@ std::vector<UnitRow> unitRows() {
       {"results", "computed_at", "ISO 8601 UTC"},
       {"results", "rms_mm", "mm"},
   };
-  for (int i = 0; i < 7; ++i)
-    rows.push_back({"samples", QStringLiteral("count_%1").arg(i), "ADC counts"});
-  for (const char* imu : {"imu1", "imu2"})
-    for (const char* axis : {"x", "y", "z"}) {
-      rows.push_back({"samples", QStringLiteral("%1_a%2_mps2").arg(imu, axis), "m/s^2"});
-      rows.push_back({"samples", QStringLiteral("%1_g%2_dps").arg(imu, axis), "deg/s"});
-    }
+  for (const QString& c : sampleCountColumns()) rows.push_back({"samples", c, "ADC counts"});
+  for (const QString& c : sampleImuColumns())
+    rows.push_back({"samples", c, c.endsWith(QLatin1String("_mps2")) ? "m/s^2" : "deg/s"});
   for (const char* axis : {"x", "y", "z"}) {
     for (const char* v : {"a", "b", "c"})
       rows.push_back({"poses", QStringLiteral("%1_%2_mm").arg(v, axis), "mm"});
@@ -731,6 +720,29 @@ QString rowJsonSql(QSqlDatabase& db, Backend backend, const QString& table) {
 const QStringList& measurementTables() {
   static const QStringList t{QStringLiteral("samples"), QStringLiteral("poses")};
   return t;
+}
+
+const QStringList& sampleCountColumns() {
+  static const QStringList columns = [] {
+    QStringList c;
+    for (int i = 0; i < 7; ++i) c << QStringLiteral("count_%1").arg(i);
+    return c;
+  }();
+  return columns;
+}
+
+const QStringList& sampleImuColumns() {
+  static const QStringList columns = [] {
+    QStringList c;
+    for (const char* imu : {"imu1", "imu2"})
+      for (const char* q : {"a", "g"})
+        for (const char* axis : {"x", "y", "z"})
+          c << QStringLiteral("%1_%2%3_%4")
+                   .arg(QLatin1String(imu), QLatin1String(q), QLatin1String(axis),
+                        QLatin1String(*q == 'a' ? "mps2" : "dps"));
+    return c;
+  }();
+  return columns;
 }
 
 QStringList requiredTables(int version) {

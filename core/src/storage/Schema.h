@@ -22,6 +22,13 @@ QString rowJsonSql(QSqlDatabase& db, Backend backend, const QString& table);
 // Measurement tables: append-only data; only their updates and deletes are audited.
 const QStringList& measurementTables();
 
+// The samples table's measurement columns as schema version 1 created them, never changed (a new
+// column is a migration): the seven wire counts (count_0 … count_6) and both IMUs' accelerations
+// and rates (imu1_ax_mps2 … imu2_gz_dps), in the order RawSample holds them. The one list the
+// table's definition, its units, the capture's insert and the samples' read are written from.
+const QStringList& sampleCountColumns();
+const QStringList& sampleImuColumns();
+
 // Tables every database at `version` has.
 QStringList requiredTables(int version);
 
