@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "FiniteDifference.h"
 #include "turmell/analysis/AnatomicalAngles.h"
 #include "turmell/analysis/AxisFit.h"
 #include "turmell/analysis/Simulator.h"
@@ -113,16 +114,13 @@ TEST(AnatomicalAngles, DeltaMethodMatchesFiniteDifferences) {
     for (AnkleSide side : {AnkleSide::Right, AnkleSide::Left}) {
       AnatomicalOptions o{side, frame};
       const auto [first, second] = axisAngles(w, B, S, tc, o);
-      Eigen::Matrix2d J;
-      const double h = 1e-6;
-      for (int j = 0; j < 2; ++j) {
-        const Eigen::Vector3d p = (w + h * B.col(j)).normalized();
-        const Eigen::Vector3d m = (w - h * B.col(j)).normalized();
-        const auto [p1, p2] = axisAngles(p, B, S, tc, o);
-        const auto [m1, m2] = axisAngles(m, B, S, tc, o);
-        J(0, j) = degToRad(p1.value_deg - m1.value_deg) / (2.0 * h);
-        J(1, j) = degToRad(p2.value_deg - m2.value_deg) / (2.0 * h);
-      }
+      // The two angles (rad) of the direction stepped by u in the tangent basis B.
+      const Eigen::Matrix2d J = test::centralDifferenceJacobianAtZero(
+          [&](const Eigen::VectorXd& u) {
+            const auto [a1, a2] = axisAngles((w + B * u).normalized(), B, S, tc, o);
+            return Eigen::VectorXd(Eigen::Vector2d(degToRad(a1.value_deg), degToRad(a2.value_deg)));
+          },
+          2, 1e-6);
       const Eigen::Matrix2d V = J * S * J.transpose();
       EXPECT_NEAR(first.ci95_deg, 1.96 * geometry::radToDeg(std::sqrt(V(0, 0))), 1e-6);
       EXPECT_NEAR(second.ci95_deg, 1.96 * geometry::radToDeg(std::sqrt(V(1, 1))), 1e-6);

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "EigenMatchers.h"
+#include "FiniteDifference.h"
 #include "turmell/analysis/Manifold.h"
 #include "turmell/analysis/Simulator.h"
 #include "turmell/geometry/Units.h"
@@ -28,14 +29,13 @@ TEST(CentreSurface, SamplesTheForwardKinematicsOnAGrid) {
 
 TEST(Metric, IsTheFirstFundamentalFormOfTheCentreSurface) {
   const TwoAxisModel m = model();
-  const double h = 1e-4;
   for (auto [t1, t2] : {std::pair{0.0, 0.0}, {12.0, -8.0}}) {
-    const Eigen::Vector3d d1 =
-        (m.platformAt(t1 + h, t2).PM - m.platformAt(t1 - h, t2).PM) / (2 * h);
-    const Eigen::Vector3d d2 =
-        (m.platformAt(t1, t2 + h).PM - m.platformAt(t1, t2 - h).PM) / (2 * h);
-    Eigen::Matrix2d expected;
-    expected << d1.dot(d1), d1.dot(d2), d1.dot(d2), d2.dot(d2);
+    const Eigen::MatrixXd J = test::centralDifferenceJacobian(  // mm per degree
+        [&](const Eigen::VectorXd& theta_deg) {
+          return Eigen::VectorXd(m.platformAt(theta_deg[0], theta_deg[1]).PM);
+        },
+        Eigen::Vector2d(t1, t2), 1e-4);
+    const Eigen::Matrix2d expected = J.transpose() * J;
     EXPECT_THAT(metricAt(m, t1, t2), IsNear(expected, 1e-6));
     EXPECT_GT(metricAt(m, t1, t2).determinant(), 0.0);
   }

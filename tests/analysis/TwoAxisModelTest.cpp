@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "EigenMatchers.h"
+#include "FiniteDifference.h"
 #include "turmell/analysis/AxisFit.h"
 #include "turmell/analysis/Simulator.h"
 #include "turmell/analysis/TwoAxisModel.h"
@@ -43,16 +44,16 @@ TEST(InverseKinematics, RecoversTheAnglesOfExactPoses) {
 
 TEST(InverseKinematics, CentreJacobianMatchesFiniteDifferences) {
   const TwoAxisModel m = truth();
-  const double h = 1e-5;
   for (auto [t1, t2] : {std::pair{0.0, 0.0}, {10.0, -7.0}}) {
-    const Eigen::Matrix<double, 3, 2> J = m.centreJacobian(t1, t2);
-    const double hd = geometry::radToDeg(h);
-    const Eigen::Vector3d d1 =
-        (m.platformAt(t1 + hd, t2).PM - m.platformAt(t1 - hd, t2).PM) / (2 * h);
-    const Eigen::Vector3d d2 =
-        (m.platformAt(t1, t2 + hd).PM - m.platformAt(t1, t2 - hd).PM) / (2 * h);
-    EXPECT_THAT(J.col(0).eval(), IsNear(d1, 1e-5));
-    EXPECT_THAT(J.col(1).eval(), IsNear(d2, 1e-5));
+    const Eigen::Matrix<double, 3, 2> J = m.centreJacobian(t1, t2);  // mm per radian
+    const Eigen::MatrixXd fd = test::centralDifferenceJacobian(
+        [&](const Eigen::VectorXd& theta_rad) {
+          return Eigen::VectorXd(
+              m.platformAt(geometry::radToDeg(theta_rad[0]), geometry::radToDeg(theta_rad[1])).PM);
+        },
+        Eigen::Vector2d(geometry::degToRad(t1), geometry::degToRad(t2)), 1e-5);
+    const Eigen::Matrix<double, 3, 2> numeric = fd;
+    EXPECT_THAT(numeric, IsNear(J, 1e-5));
   }
 }
 

@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include "DeviceTestUtil.h"
 #include "EigenMatchers.h"
+#include "FiniteDifference.h"
 #include "turmell/device/NoiseStudy.h"
 #include "turmell/device/PoseEstimator.h"
 #include "turmell/device/Trilateration.h"
@@ -18,10 +20,29 @@ namespace {
 
 using test::IsNear;
 
+using Vector9 = Eigen::Matrix<double, 9, 1>;
+
 Eigen::Matrix<double, 9, 1> stack(const kinematics::PlatformPoints& v) {
   Eigen::Matrix<double, 9, 1> x;
   x << v.A, v.B, v.C;
   return x;
+}
+
+Eigen::VectorXd lengthVector(const WireLengths& l) {
+  return Eigen::Map<const Eigen::VectorXd>(l.data(), kSensorCount);
+}
+
+WireLengths lengthsOf(const Eigen::VectorXd& x) {
+  WireLengths l{};
+  for (int w = 0; w < kSensorCount; ++w) l[static_cast<std::size_t>(w)] = x[w];
+  return l;
+}
+
+// The stacked vertices of a solve; NaN (which no Jacobian matches) when it failed.
+template <typename Solve>
+Eigen::VectorXd verticesOf(const Solve& s) {
+  if (!s.ok()) return Eigen::VectorXd::Constant(9, std::numeric_limits<double>::quiet_NaN());
+  return stack(s.vertices_base);
 }
 
 TEST(Conditioning, AnalyticJacobianMatchesFiniteDifferencesOfTheSolver) {
@@ -32,19 +53,13 @@ TEST(Conditioning, AnalyticJacobianMatchesFiniteDifferencesOfTheSolver) {
     const kinematics::PlatformPoints truth = p.verticesAt(test::randomPoseNearHome(p, rng));
     const auto M = analyticJacobian(p, truth);
     ASSERT_TRUE(M.has_value());
-    const WireLengths l = p.lengthsFor(truth);
-    const double h = 1e-5;
-    for (int w = 0; w < kSensorCount; ++w) {
-      WireLengths plus = l, minus = l;
-      plus[static_cast<std::size_t>(w)] += h;
-      minus[static_cast<std::size_t>(w)] -= h;
-      const auto rp = solver.solve(plus), rm = solver.solve(minus);
-      ASSERT_TRUE(rp.ok() && rm.ok());
-      const Eigen::Matrix<double, 9, 1> fd =
-          (stack(rp.vertices_base) - stack(rm.vertices_base)) / (2 * h);
-      EXPECT_THAT(fd, IsNear(Eigen::Matrix<double, 9, 1>(M->col(w)), 1e-4 * (1 + M->col(w).norm())))
+    const Eigen::MatrixXd fd = test::centralDifferenceJacobian(
+        [&](const Eigen::VectorXd& x) { return verticesOf(solver.solve(lengthsOf(x))); },
+        lengthVector(p.lengthsFor(truth)), 1e-5);
+    for (int w = 0; w < kSensorCount; ++w)
+      EXPECT_THAT(Vector9(fd.col(w)),
+                  IsNear(Eigen::Matrix<double, 9, 1>(M->col(w)), 1e-4 * (1 + M->col(w).norm())))
           << "pose " << k << " wire " << w;
-    }
   }
 }
 
@@ -56,19 +71,13 @@ TEST(Conditioning, LeastSquaresJacobianMatchesFiniteDifferencesOfTheEstimator) {
     const Eigen::Isometry3d T = test::randomPoseNearHome(p, rng);
     const auto M = lsqJacobian(p, T);
     ASSERT_TRUE(M.has_value());
-    const WireLengths l = p.lengthsAt(T);
-    const double h = 1e-4;
-    for (int w = 0; w < kSensorCount; ++w) {
-      WireLengths plus = l, minus = l;
-      plus[static_cast<std::size_t>(w)] += h;
-      minus[static_cast<std::size_t>(w)] -= h;
-      const auto ep = estimator.estimate(plus), em = estimator.estimate(minus);
-      ASSERT_TRUE(ep.ok() && em.ok());
-      const Eigen::Matrix<double, 9, 1> fd =
-          (stack(ep.vertices_base) - stack(em.vertices_base)) / (2 * h);
-      EXPECT_THAT(fd, IsNear(Eigen::Matrix<double, 9, 1>(M->col(w)), 1e-4 * (1 + M->col(w).norm())))
+    const Eigen::MatrixXd fd = test::centralDifferenceJacobian(
+        [&](const Eigen::VectorXd& x) { return verticesOf(estimator.estimate(lengthsOf(x))); },
+        lengthVector(p.lengthsAt(T)), 1e-4);
+    for (int w = 0; w < kSensorCount; ++w)
+      EXPECT_THAT(Vector9(fd.col(w)),
+                  IsNear(Eigen::Matrix<double, 9, 1>(M->col(w)), 1e-4 * (1 + M->col(w).norm())))
           << "pose " << k << " wire " << w;
-    }
   }
 }
 
@@ -95,17 +104,14 @@ TEST(Conditioning, SixWireJacobianMatchesFiniteDifferencesOfTheSixWireEstimator)
       six.initialGuess = T;
       // Six wires fit exactly, so the solver stops at a residual of about 1e-9 mm, and where a
       // vertex keeps one wire the second-order term grows as the gain squared: 1 % agreement.
-      const double h = 1e-4;
+      const Eigen::MatrixXd fd = test::centralDifferenceJacobian(
+          [&](const Eigen::VectorXd& x) {
+            return verticesOf(estimator.estimate(lengthsOf(x), six));
+          },
+          lengthVector(l), 1e-4);
       for (int w = 0; w < kSensorCount; ++w) {
         if (w == without) continue;
-        WireLengths plus = l, minus = l;
-        plus[static_cast<std::size_t>(w)] += h;
-        minus[static_cast<std::size_t>(w)] -= h;
-        const auto ep = estimator.estimate(plus, six), em = estimator.estimate(minus, six);
-        ASSERT_TRUE(ep.ok() && em.ok());
-        const Eigen::Matrix<double, 9, 1> fd =
-            (stack(ep.vertices_base) - stack(em.vertices_base)) / (2 * h);
-        EXPECT_THAT(fd,
+        EXPECT_THAT(Vector9(fd.col(w)),
                     IsNear(Eigen::Matrix<double, 9, 1>(M->col(w)), 1e-2 * (1 + M->col(w).norm())))
             << "pose " << k << " without " << without << " wire " << w;
       }

@@ -10,6 +10,7 @@
 
 #include "DeviceTestUtil.h"
 #include "EigenMatchers.h"
+#include "FiniteDifference.h"
 #include "turmell/device/Conditioning.h"
 
 namespace turmell::device {
@@ -85,26 +86,23 @@ TEST(PoseEstimator, LengthJacobianMatchesFiniteDifferences) {
   for (int k = 0; k < 20; ++k) {
     const Eigen::Isometry3d T = test::randomPoseNearHome(p, rng);
     const Eigen::Matrix<double, kSensorCount, 6> J = lengthJacobian(p, T);
-    const double h = 1e-6;
-    for (int c = 0; c < 6; ++c) {
-      auto perturbed = [&](double s) {
-        Eigen::Isometry3d Tp = T;
-        Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Zero();
-        d[c] = s * h;
-        Tp.linear() =
-            Eigen::AngleAxisd(d.head<3>().norm(), d.head<3>().norm() > 0 ? d.head<3>().normalized()
-                                                                         : Eigen::Vector3d::UnitX())
-                .matrix() *
-            T.linear();
-        Tp.translation() += d.tail<3>();
-        return p.lengthsAt(Tp);
-      };
-      const WireLengths plus = perturbed(1.0), minus = perturbed(-1.0);
-      for (int w = 0; w < kSensorCount; ++w) {
-        const auto i = static_cast<std::size_t>(w);
-        EXPECT_NEAR(J(w, c), (plus[i] - minus[i]) / (2 * h), 1e-5) << "wire " << w << " col " << c;
-      }
-    }
+    // δ = (rotation vector applied on the left, translation), the estimator's parameters.
+    const Eigen::MatrixXd fd = test::centralDifferenceJacobianAtZero(
+        [&](const Eigen::VectorXd& d) {
+          Eigen::Isometry3d Tp = T;
+          const Eigen::Vector3d w = d.head<3>();
+          Tp.linear() =
+              Eigen::AngleAxisd(w.norm(), w.norm() > 0 ? w.normalized() : Eigen::Vector3d::UnitX())
+                  .matrix() *
+              T.linear();
+          Tp.translation() += d.tail<3>();
+          const WireLengths l = p.lengthsAt(Tp);
+          return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(l.data(), kSensorCount));
+        },
+        6, 1e-6);
+    for (int c = 0; c < 6; ++c)
+      for (int w = 0; w < kSensorCount; ++w)
+        EXPECT_NEAR(J(w, c), fd(w, c), 1e-5) << "wire " << w << " col " << c;
   }
 }
 

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "EigenMatchers.h"
+#include "FiniteDifference.h"
 #include "turmell/kinematics/Twist.h"
 
 namespace turmell::kinematics {
@@ -82,8 +83,8 @@ TEST(Twist, ExpDerivativeAtZeroIsTheTwist) {
   std::mt19937 rng(13);
   const Twist xi = Twist::revolute(randomLine(rng));
   const Eigen::Vector3d p(12.0, -7.0, 30.0);
-  const double h = 1e-6;
-  const Eigen::Vector3d fd = (xi.exp(h) * p - xi.exp(-h) * p) / (2.0 * h);
+  const Eigen::Vector3d fd = test::centralDifferenceJacobianAtZero(
+      [&](const Eigen::VectorXd& theta) { return Eigen::VectorXd(xi.exp(theta[0]) * p); }, 1, 1e-6);
   EXPECT_THAT(fd, IsNear(Eigen::Vector3d(xi.omega.cross(p) + xi.v_mm), 1e-6));
 }
 

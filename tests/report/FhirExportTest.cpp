@@ -13,6 +13,7 @@
 #include <memory>
 #include <tuple>
 
+#include "FiniteDifference.h"
 #include "cli/CliRunner.h"
 #include "turmell/report/FhirExport.h"
 #include "turmell/session/DemoSession.h"
@@ -129,13 +130,13 @@ Expected angleExpected(const storage::AxisResult& a, bool tc, int which, bool le
       const Eigen::Matrix3d M = Eigen::Vector3d(1, -1, 1).asDiagonal();
       S = M * S * M;
     }
-    Eigen::RowVector3d g;
-    const double h = 1e-6;
-    for (int i = 0; i < 3; ++i) {
-      Eigen::Vector3d step = Eigen::Vector3d::Zero();
-      step[i] = h;
-      g[i] = (f((d + step).normalized()) - f((d - step).normalized())) / (2 * h) / kDeg;
-    }
+    Eigen::RowVector3d g =
+        test::centralDifferenceJacobianAtZero(
+            [&](const Eigen::VectorXd& step) {
+              return Eigen::VectorXd::Constant(1, f((d + step).normalized()) / kDeg);
+            },
+            3, 1e-6)
+            .row(0);
     const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - d * d.transpose();
     g = g * P;
     e.ci = 1.96 * std::sqrt((g * S * g.transpose())(0, 0)) * kDeg;
