@@ -10,23 +10,12 @@
 #include "ReportLog.h"
 #include "turmell/Version.h"
 #include "turmell/session/DeviceCalibration.h"
+#include "turmell/session/TrialKinds.h"
 
 namespace turmell::report {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-analysis::Trial analysisTrial(storage::TrialKind kind) {
-  switch (kind) {
-    case storage::TrialKind::Flexion:
-      return analysis::Trial::Flexion;
-    case storage::TrialKind::Inversion:
-      return analysis::Trial::Inversion;
-    case storage::TrialKind::Neutral:
-      break;
-  }
-  return analysis::Trial::Neutral;
-}
 
 kinematics::PlatformPoints pointsOf(const storage::PoseRecord& p) {
   kinematics::PlatformPoints pts;
@@ -210,7 +199,8 @@ std::optional<ReportData> loadReportData(storage::ClinicalRecords& records, qint
         allResiduals = false;
     }
     if (!allResiduals) residuals.clear();
-    t.quality = analysis::assessTrial(analysisTrial(t.trial.kind), pts, residuals, neutralMean);
+    t.quality =
+        analysis::assessTrial(session::analysisTrial(t.trial.kind), pts, residuals, neutralMean);
   }
 
   if (d.result && neutralMean) {

@@ -10,6 +10,8 @@ target_sources(turmell_core PRIVATE
   SessionAnalysis.cpp
   DemoSession.cpp
   SampleRecords.cpp
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/session/TrialKinds.h
+  TrialKinds.cpp
   DeviceCalibration.cpp
   SessionWorkspace.cpp
   ${PROJECT_SOURCE_DIR}/core/include/turmell/session/PatientProgress.h

@@ -13,6 +13,7 @@
 #include "turmell/session/DeviceCalibration.h"
 #include "turmell/session/SampleRecords.h"
 #include "turmell/session/SessionAnalysis.h"
+#include "turmell/session/TrialKinds.h"
 #include "turmell/storage/CaptureWriter.h"
 
 namespace turmell::session {
@@ -29,18 +30,6 @@ std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t index) {
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
-}
-
-acquisition::TrialKind scriptKind(storage::TrialKind kind) {
-  switch (kind) {
-    case storage::TrialKind::Neutral:
-      return acquisition::TrialKind::Neutral;
-    case storage::TrialKind::Flexion:
-      return acquisition::TrialKind::Flexion;
-    case storage::TrialKind::Inversion:
-      return acquisition::TrialKind::Inversion;
-  }
-  return acquisition::TrialKind::Neutral;
 }
 
 acquisition::SimulatorOptions simulatorOptions(const device::DeviceProfile& profile,

@@ -12,23 +12,12 @@
 #include "turmell/Version.h"
 #include "turmell/analysis/ClinicalSummary.h"
 #include "turmell/device/DeviceProfile.h"
+#include "turmell/session/TrialKinds.h"
 
 Q_LOGGING_CATEGORY(lcSession, "turmell.session", QtInfoMsg)
 
 namespace turmell::session {
 namespace {
-
-analysis::Trial analysisTrial(storage::TrialKind kind) {
-  switch (kind) {
-    case storage::TrialKind::Neutral:
-      return analysis::Trial::Neutral;
-    case storage::TrialKind::Flexion:
-      return analysis::Trial::Flexion;
-    case storage::TrialKind::Inversion:
-      return analysis::Trial::Inversion;
-  }
-  return analysis::Trial::Neutral;
-}
 
 QJsonArray vectorJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
