@@ -1,5 +1,7 @@
 #include "LinkWorker.h"
 
+#include "EnumMapping.h"
+
 #include <QDateTime>
 #include <algorithm>
 #include <cmath>
@@ -16,6 +18,7 @@
 #include "turmell/geometry/Units.h"
 #include "turmell/session/DeviceCalibration.h"
 #include "turmell/session/SampleRecords.h"
+#include "turmell/session/TrialKinds.h"
 
 namespace turmell::app {
 
@@ -42,30 +45,6 @@ ui::ImuFaultKind faultKind(device::ImuFaultKind kind) {
       break;
   }
   return ui::ImuFaultKind::Disagreement;
-}
-
-acquisition::TrialKind scriptFor(ui::TrialKind kind) {
-  switch (kind) {
-    case ui::TrialKind::Flexion:
-      return acquisition::TrialKind::Flexion;
-    case ui::TrialKind::Inversion:
-      return acquisition::TrialKind::Inversion;
-    case ui::TrialKind::Neutral:
-      break;
-  }
-  return acquisition::TrialKind::Neutral;
-}
-
-analysis::Trial analysisTrial(ui::TrialKind kind) {
-  switch (kind) {
-    case ui::TrialKind::Flexion:
-      return analysis::Trial::Flexion;
-    case ui::TrialKind::Inversion:
-      return analysis::Trial::Inversion;
-    case ui::TrialKind::Neutral:
-      break;
-  }
-  return analysis::Trial::Neutral;
 }
 
 }  // namespace
@@ -152,7 +131,7 @@ void LinkWorker::openSimulated(bool fast) {
 void LinkWorker::restartSimulation(ui::TrialKind kind) {
   acquisition::SimulatorOptions device;
   device.profile = m_profile;
-  device.trial = scriptFor(kind);
+  device.trial = session::scriptKind(toStorage(kind));
   device.scriptSeconds = kind == ui::TrialKind::Neutral ? 4.0 : 8.0;
   device.seed = 7 + static_cast<std::uint64_t>(kind);
   if (m_leftAnkle) {
@@ -421,8 +400,9 @@ void LinkWorker::onSample(const acquisition::Sample& s) {
   }
   if (m_collecting) {
     if (s.poseOk) {
-      m_poses.push_back(analysis::makePose(analysisTrial(*m_armed), s.vertices_base.A,
-                                           s.vertices_base.B, s.vertices_base.C));
+      m_poses.push_back(analysis::makePose(session::analysisTrial(toStorage(*m_armed)),
+                                           s.vertices_base.A, s.vertices_base.B,
+                                           s.vertices_base.C));
       m_poseTimes_us.push_back(s.deviceTime_us);
       double sum = 0.0;
       for (double r : residual) sum += r * r;
@@ -489,8 +469,8 @@ ui::TrialQuality LinkWorker::judge(const std::vector<analysis::LabelledPose>& po
   for (const auto& p : poses) points.push_back(p.points);
   analysis::TrialQualityLimits limits;
   limits.minSamples = kMinTrialSamples;
-  const analysis::TrialQuality core =
-      analysis::assessTrial(analysisTrial(kind), points, residuals, m_neutral, limits);
+  const analysis::TrialQuality core = analysis::assessTrial(session::analysisTrial(toStorage(kind)),
+                                                            points, residuals, m_neutral, limits);
   ui::TrialQuality q;
   q.kind = kind;
   q.samples = core.samples;
