@@ -22,6 +22,7 @@ option(TURMELL_WERROR "Treat compiler warnings as errors" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(TurmellCompilerSettings)
+include(TurmellLayering)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -56,6 +57,15 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/firmware/CMakeLists.txt")
 endif()
 
 include(TurmellPackaging)
+
+# Rewrites the layering picture in docs/architecture.md from CMake's own graph of the rooms
+# (cmake/CheckLayering.cmake; the architecture_layering test fails while it is stale).
+add_custom_target(turmell_architecture_graph
+  COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${PROJECT_BINARY_DIR}/architecture-graph -DBUILD_GUI=${TURMELL_BUILD_GUI}
+          -DMODE=update -P "${PROJECT_SOURCE_DIR}/cmake/CheckLayering.cmake"
+  COMMENT "Writing the layering graph into docs/architecture.md"
+  VERBATIM)
 
 if(TURMELL_BUILD_TESTS)
   enable_testing()

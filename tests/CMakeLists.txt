@@ -24,7 +24,7 @@ endforeach()
 # One folder per area; each adds its executables with turmell_add_test().
 set(TURMELL_TEST_AREAS
   geometry kinematics protocol device acquisition analysis model storage session report firmware
-  cli packaging)
+  cli packaging architecture)
 if(TURMELL_BUILD_GUI)
   list(APPEND TURMELL_TEST_AREAS ui app)
 endif()

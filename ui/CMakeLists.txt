@@ -8,8 +8,13 @@ target_include_directories(turmell_ui
   PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 
+# The rooms the views use (cmake/TurmellLayering.cmake); the report's document is shown in the
+# report view and carries the translation.
+set(TURMELL_UI_USES io geometry kinematics device acquisition analysis storage model report)
+turmell_check_uses(ui ${TURMELL_UI_USES})
+list(TRANSFORM TURMELL_UI_USES PREPEND Turmell::)
 target_link_libraries(turmell_ui
-  PUBLIC Turmell::core Qt6::Widgets Qt6::Charts
+  PUBLIC ${TURMELL_UI_USES} Qt6::Widgets Qt6::Charts
   PRIVATE Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput Qt6::PrintSupport)
 
 target_sources(turmell_ui PRIVATE
@@ -73,13 +78,12 @@ target_sources(turmell_ui PRIVATE
   src/SteadyReadingPage.h)
 
 # The Spanish translation, embedded as :/i18n/turmell_es.qm by turmell_report (the CLI's reports
-# need it too); turmell_ui carries it by linking turmell_report. English is the source language.
+# need it too); turmell_ui carries it by linking it. English is the source language.
 set(TURMELL_TS_FILES "${PROJECT_SOURCE_DIR}/translations/turmell_es.ts")
 set(TURMELL_TS_SOURCE_DIRS "${PROJECT_SOURCE_DIR}/ui" "${PROJECT_SOURCE_DIR}/app/gui"
     "${PROJECT_SOURCE_DIR}/core/src/report" "${PROJECT_SOURCE_DIR}/core/src/model")
 set(TURMELL_TS_SOURCE_DIRS ${TURMELL_TS_SOURCE_DIRS} PARENT_SCOPE)
 set(TURMELL_TS_INCLUDE_DIRS "${PROJECT_SOURCE_DIR}/core/include" PARENT_SCOPE)
-target_link_libraries(turmell_ui PUBLIC Turmell::report)
 find_program(TURMELL_LUPDATE lupdate HINTS /usr/lib/qt6/bin "${QT6_INSTALL_PREFIX}/lib/qt6/bin")
 set(TURMELL_LUPDATE "${TURMELL_LUPDATE}" CACHE FILEPATH "lupdate of Qt 6")
 # Regenerates the .ts from ui/, app/gui/, core/src/report/ and core/src/model/ (the sources with

@@ -24,4 +24,7 @@ add_executable(turmell-cli
   SignIn.cpp
   AccountCommand.cpp)
 turmell_target_settings(turmell-cli)
-target_link_libraries(turmell-cli PRIVATE Turmell::core Turmell::report)
+set(TURMELL_CLI_USES io kinematics protocol device acquisition analysis storage session report)
+turmell_check_uses(cli ${TURMELL_CLI_USES})
+list(TRANSFORM TURMELL_CLI_USES PREPEND Turmell::)
+target_link_libraries(turmell-cli PRIVATE ${TURMELL_CLI_USES})

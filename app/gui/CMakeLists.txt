@@ -24,7 +24,12 @@ add_library(turmell_gui_app STATIC
 add_library(Turmell::gui_app ALIAS turmell_gui_app)
 turmell_target_settings(turmell_gui_app)
 target_include_directories(turmell_gui_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(turmell_gui_app PUBLIC Turmell::ui Qt6::Widgets Qt6::Concurrent Qt6::PrintSupport)
+set(TURMELL_GUI_APP_USES
+  geometry kinematics device acquisition analysis storage model session report ui)
+turmell_check_uses(gui_app ${TURMELL_GUI_APP_USES})
+list(TRANSFORM TURMELL_GUI_APP_USES PREPEND Turmell::)
+target_link_libraries(turmell_gui_app
+  PUBLIC ${TURMELL_GUI_APP_USES} Qt6::Widgets Qt6::Concurrent Qt6::PrintSupport)
 
 add_executable(turmell main.cpp)
 turmell_target_settings(turmell)

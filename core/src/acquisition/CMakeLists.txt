@@ -1,4 +1,6 @@
-target_sources(turmell_core PRIVATE
+# The serial transport is private to the area (its header shows no QSerialPort type).
+turmell_add_area(acquisition USES io geometry kinematics protocol device PRIVATE_LIBS Qt6::SerialPort)
+target_sources(turmell_acquisition PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/acquisition/AcquisitionLog.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/acquisition/MovementScript.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/acquisition/SimulatedDevice.h
@@ -27,6 +29,3 @@ target_sources(turmell_core PRIVATE
   Recorder.cpp
   DeviceLink.cpp
   SteadyReading.cpp)
-
-# The serial transport; private to the core (its header shows no QSerialPort type).
-target_link_libraries(turmell_core PRIVATE Qt6::SerialPort)

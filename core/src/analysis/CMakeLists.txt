@@ -1,4 +1,5 @@
-target_sources(turmell_core PRIVATE
+turmell_add_area(analysis USES io geometry kinematics device PRIVATE_LIBS Ceres::ceres)
+target_sources(turmell_analysis PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/analysis/Poses.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/analysis/CircleFit.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/analysis/TwoAxisModel.h

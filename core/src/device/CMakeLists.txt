@@ -1,4 +1,5 @@
-target_sources(turmell_core PRIVATE
+turmell_add_area(device USES io geometry kinematics protocol PRIVATE_LIBS Ceres::ceres)
+target_sources(turmell_device PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/device/DeviceProfile.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/device/Ewma.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/device/Trilateration.h
@@ -30,7 +31,7 @@ target_sources(turmell_core PRIVATE
 
 # The prototype's profile travels inside the library (:/devices/prototype.json), so that the app
 # and the CLI work without any file.
-qt_add_resources(turmell_core turmell_device_profiles
+qt_add_resources(turmell_device turmell_device_profiles
   PREFIX /devices
   BASE ${PROJECT_SOURCE_DIR}/resources/devices
   FILES ${PROJECT_SOURCE_DIR}/resources/devices/prototype.json)

@@ -385,7 +385,7 @@ const DeviceProfile& defaultDeviceProfile() {
   static const DeviceProfile profile = [] {
     QFile file(QStringLiteral(":/devices/prototype.json"));
     const bool opened = file.open(QIODevice::ReadOnly);
-    assert(opened && "the prototype profile is embedded in turmell_core");
+    assert(opened && "the prototype profile is embedded in turmell_device");
     (void)opened;
     auto parsed = parseDeviceProfile(file.readAll());
     assert(std::holds_alternative<DeviceProfile>(parsed) && "the embedded profile is valid");

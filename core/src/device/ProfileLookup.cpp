@@ -3,7 +3,7 @@
 #include <QDir>
 #include <QFileInfo>
 
-#include "turmell/InstalledData.h"
+#include "turmell/io/InstalledData.h"
 
 namespace turmell::device {
 
@@ -15,7 +15,7 @@ bool namesAProfileFile(const QString& pathOrName) {
 std::variant<DeviceProfile, QString> findDeviceProfile(const QString& pathOrName) {
   if (namesAProfileFile(pathOrName)) return loadDeviceProfile(pathOrName);
   const QString file =
-      locateInstalledData(QStringLiteral("devices/%1.json").arg(pathOrName), /*xdg=*/true);
+      io::locateInstalledData(QStringLiteral("devices/%1.json").arg(pathOrName), /*xdg=*/true);
   if (!file.isEmpty()) return loadDeviceProfile(file);
   const QStringList names = installedDeviceProfileNames();
   return QStringLiteral("no device profile file or installed profile named \"%1\" (%2)")
@@ -26,7 +26,7 @@ std::variant<DeviceProfile, QString> findDeviceProfile(const QString& pathOrName
 
 QStringList installedDeviceProfileNames() {
   QStringList names;
-  for (const QString& folder : installedDataFolders(QStringLiteral("devices"))) {
+  for (const QString& folder : io::installedDataFolders(QStringLiteral("devices"))) {
     for (const QFileInfo& f : QDir(folder).entryInfoList({QStringLiteral("*.json")}, QDir::Files))
       names << f.completeBaseName();
   }

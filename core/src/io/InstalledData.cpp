@@ -1,11 +1,11 @@
-#include "turmell/InstalledData.h"
+#include "turmell/io/InstalledData.h"
 
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
 #include <QStandardPaths>
 
-namespace turmell {
+namespace turmell::io {
 
 namespace {
 
@@ -49,4 +49,4 @@ QStringList installedDataFolders(const QString& relative) {
   return folders;
 }
 
-}  // namespace turmell
+}  // namespace turmell::io

@@ -1,4 +1,5 @@
-target_sources(turmell_core PRIVATE
+turmell_add_area(kinematics USES geometry PUBLIC_LIBS Qt6::Core)
+target_sources(turmell_kinematics PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/kinematics/Twist.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/kinematics/Anthropometry.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/kinematics/AnkleModel.h

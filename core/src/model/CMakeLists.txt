@@ -1,5 +1,6 @@
 # Qt item models over the clinical records (QAbstractItemModel is Qt Core).
-target_sources(turmell_core PRIVATE
+turmell_add_area(model USES storage)
+target_sources(turmell_model PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/model/LocalFormat.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/model/PatientListModel.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/model/SessionListModel.h

@@ -1,11 +1,9 @@
 # turmell_report: the session report (PDF, CSV) over the core. Qt Gui without Widgets: the
 # document, its charts and the PDF render headless on the offscreen platform, so turmell-cli
 # writes reports on a machine without a display.
-add_library(turmell_report STATIC)
-add_library(Turmell::report ALIAS turmell_report)
-turmell_target_settings(turmell_report)
+turmell_add_area(report USES io geometry protocol device analysis storage session
+                 PUBLIC_LIBS Qt6::Gui)
 target_include_directories(turmell_report PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(turmell_report PUBLIC Turmell::core Qt6::Gui)
 target_sources(turmell_report PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/report/ReportCharts.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/report/ReportData.h

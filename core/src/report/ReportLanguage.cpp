@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "ReportLog.h"
-#include "turmell/InstalledData.h"
+#include "turmell/io/InstalledData.h"
 
 namespace turmell::report {
 
@@ -22,7 +22,7 @@ QString languageCode(Language language) {
 QString translationFile(Language language) {
   if (language == Language::English) return {};
   const QString file =
-      locateInstalledData(QStringLiteral("translations/turmell_es.qm"), /*xdg=*/false);
+      io::locateInstalledData(QStringLiteral("translations/turmell_es.qm"), /*xdg=*/false);
   return file.isEmpty() ? QStringLiteral(":/i18n/turmell_es.qm") : file;
 }
 

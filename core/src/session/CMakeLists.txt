@@ -1,4 +1,5 @@
-target_sources(turmell_core PRIVATE
+turmell_add_area(session USES kinematics protocol device acquisition analysis storage)
+target_sources(turmell_session PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/session/SessionAnalysis.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/session/TrialImuCheck.h
   TrialImuCheck.cpp

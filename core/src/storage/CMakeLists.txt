@@ -1,15 +1,11 @@
 # Clinical records: SQLite (embedded default) and PostgreSQL through Qt SQL; SQLite's C API only
-# for the online backup.
-# (Plain variables: an imported target found here would not be visible where turmell_core lives.)
+# for the online backup; account passwords through libsodium's Argon2id (storage/Accounts.h).
+turmell_add_area(storage USES io device PUBLIC_LIBS Qt6::Sql)
 find_package(SQLite3 REQUIRED)
-target_include_directories(turmell_core PRIVATE ${SQLite3_INCLUDE_DIRS})
-target_link_libraries(turmell_core PRIVATE ${SQLite3_LIBRARIES})
-# Account passwords: libsodium's Argon2id (storage/Accounts.h).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(SODIUM REQUIRED libsodium)
-target_include_directories(turmell_core PRIVATE ${SODIUM_INCLUDE_DIRS})
-target_link_libraries(turmell_core PRIVATE ${SODIUM_LINK_LIBRARIES})
-target_sources(turmell_core PRIVATE
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+target_link_libraries(turmell_storage PRIVATE SQLite::SQLite3 PkgConfig::SODIUM)
+target_sources(turmell_storage PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/Accounts.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/AuditLog.h
   ${PROJECT_SOURCE_DIR}/core/include/turmell/storage/Backup.h

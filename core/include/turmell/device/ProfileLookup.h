@@ -10,7 +10,7 @@ namespace turmell::device {
 
 // The device profile that a `--device` value names: a JSON file when the value is a path that
 // exists, contains a '/' or ends in ".json"; otherwise the name of an installed profile,
-// `<share/turmell>/devices/<name>.json` (see turmell/InstalledData.h). A message naming the
+// `<share/turmell>/devices/<name>.json` (see turmell/io/InstalledData.h). A message naming the
 // problem (and the installed names) when neither gives a valid profile.
 std::variant<DeviceProfile, QString> findDeviceProfile(const QString& pathOrName);
 

@@ -8,7 +8,7 @@
 // Debian package, wherever the prefix is), then the XDG data folders (~/.local/share/turmell,
 // /usr/local/share/turmell, /usr/share/turmell). Programs run from a build tree find nothing
 // there and use the copies embedded in the libraries.
-namespace turmell {
+namespace turmell::io {
 
 // The share/turmell folder of the running program's installation prefix ("" when the program
 // does not run from an installation).
@@ -21,4 +21,4 @@ QString locateInstalledData(const QString& relative, bool xdg);
 // Every folder `<folder>/<relative>` that exists among the same places, in that order.
 QStringList installedDataFolders(const QString& relative);
 
-}  // namespace turmell
+}  // namespace turmell::io
