@@ -11,6 +11,10 @@ add_library(turmell_gui_app STATIC
   SaveDialog.h
   EnumMapping.h
   SessionController.cpp
+  SessionCapture.cpp
+  SessionLink.cpp
+  SessionRecords.cpp
+  SessionResults.cpp
   SessionDemo.cpp
   SessionAccounts.cpp
   IdleWatcher.h
