@@ -89,6 +89,58 @@ TEST_P(CalibrationRecords, APartThatCannotBeReadFailsTheWholeCalibration) {
   }
 }
 
+// The calibration wizard's Finish (session::storeCalibration): a new device, a new examiner and
+// the calibration are one transaction. A calibration the database refuses (here a reading of a
+// sensor that does not exist, against calibration_points' CHECK) leaves neither the device nor
+// the examiner behind; a later calibration of the same device by the same examiner reuses both.
+TEST_P(CalibrationRecords, ACalibrationWithItsNewDeviceAndExaminerIsStoredWhollyOrNotAtAll) {
+  auto db = openOrFail();
+  ASSERT_TRUE(db);
+  ClinicalRecords records(*db);
+  const QDateTime t0(QDate(2026, 12, 1), QTime(9, 30), Qt::UTC);
+
+  Calibration refused = sampleCalibration(0, 0, t0);
+  refused.points.push_back({9, 100.0, 40.0, 0.0});
+  const WriteResult failed =
+      records.addCalibrationOf("TM-0077", R"({"name":"x"})", "Dr. Vidal", refused);
+  EXPECT_FALSE(failed);
+  EXPECT_FALSE(failed.error.isEmpty());
+  EXPECT_TRUE(records.devices().empty());
+  EXPECT_TRUE(records.examiners().empty());
+
+  const WriteResult stored = records.addCalibrationOf(" TM-0077 ", R"({"name":"x"})", "Dr. Vidal",
+                                                      sampleCalibration(0, 0, t0));
+  ASSERT_TRUE(stored) << stored.error.toStdString();
+  const auto devices = records.devices();
+  ASSERT_EQ(devices.size(), 1u);
+  EXPECT_EQ(devices[0].serial, "TM-0077");
+  EXPECT_EQ(devices[0].profile, R"({"name":"x"})");
+  const auto examiners = records.examiners();
+  ASSERT_EQ(examiners.size(), 1u);
+  EXPECT_EQ(examiners[0].name, "Dr. Vidal");
+  const auto inUse = records.calibrationInUse(devices[0].id);
+  ASSERT_TRUE(inUse);
+  EXPECT_EQ(inUse->id, stored.id);
+  EXPECT_EQ(inUse->examinerId, examiners[0].id);
+  EXPECT_EQ(inUse->points.size(), sampleCalibration(0, 0, t0).points.size());
+
+  const WriteResult again =
+      records.addCalibrationOf("TM-0077", {}, "Dr. Vidal", sampleCalibration(0, 0, t0.addDays(1)));
+  ASSERT_TRUE(again) << again.error.toStdString();
+  EXPECT_EQ(records.devices().size(), 1u);
+  EXPECT_EQ(records.devices()[0].profile, R"({"name":"x"})");  // the known device is kept
+  EXPECT_EQ(records.examiners().size(), 1u);
+  EXPECT_EQ(records.calibrationInUse(devices[0].id)->id, again.id);
+
+  EXPECT_EQ(records.addCalibrationOf("", {}, "Dr. Vidal", sampleCalibration(0, 0, t0)).error,
+            "the device serial must not be empty");
+  EXPECT_EQ(records.addCalibrationOf("TM-0078", {}, " ", sampleCalibration(0, 0, t0)).error,
+            "the examiner's name must not be empty");
+  EXPECT_EQ(records.addCalibrationOf("TM-0078", {}, "Dr. Vidal", sampleCalibration(0, 0, {})).error,
+            "the calibration has no date");
+  EXPECT_EQ(records.devices().size(), 1u);
+}
+
 TEST_P(CalibrationRecords, TheNewestCalibrationOfADeviceIsTheOneInUse) {
   auto db = openOrFail();
   ASSERT_TRUE(db);

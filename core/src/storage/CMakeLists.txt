@@ -23,8 +23,16 @@ target_sources(turmell_storage PRIVATE
   AuditLog.cpp
   Backup.cpp
   CalibrationInUse.cpp
+  CaptureLease.cpp
+  CaptureLease.h
   CaptureWriter.cpp
   ClinicalRecords.cpp
+  RecordRows.h
+  RecordsDevices.cpp
+  RecordsPatients.cpp
+  RecordsResults.cpp
+  RecordsSessions.cpp
+  RecordsTrials.cpp
   ContentCheck.cpp
   ServerRoles.cpp
   Database.cpp
@@ -32,6 +40,9 @@ target_sources(turmell_storage PRIVATE
   Pseudonym.cpp
   Records.cpp
   Schema.cpp
+  SchemaAudit.cpp
+  SchemaSteps.cpp
+  SchemaSteps.h
   Schema.h
   SearchText.cpp
   SqlUtil.h)

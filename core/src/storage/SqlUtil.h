@@ -40,6 +40,19 @@ inline bool execPrepared(QSqlQuery& q, QString* error) {
   return false;
 }
 
+// After an UPDATE or DELETE of one row by its id: true when exactly one row was affected, else
+// `error` says "<what> does not exist" (what: "patient 12").
+inline bool oneRowAffected(const QSqlQuery& q, const QString& what, QString* error) {
+  if (q.numRowsAffected() == 1) return true;
+  if (error) *error = QStringLiteral("%1 does not exist").arg(what);
+  return false;
+}
+
+// Executes a prepared UPDATE or DELETE of one row: the statement's error, or oneRowAffected's.
+inline bool execOneRow(QSqlQuery& q, const QString& what, QString* error) {
+  return execPrepared(q, error) && oneRowAffected(q, what, error);
+}
+
 // A single value from a query without parameters, or no value.
 inline std::optional<QVariant> scalar(QSqlDatabase& db, const QString& statement,
                                       QString* error = nullptr) {

@@ -55,6 +55,12 @@ class ClinicalRecords {
   std::vector<Device> devices();
 
   WriteResult addCalibration(const Calibration& c);
+  // A new calibration of the device `serial` (added, with `profile`, when the records do not
+  // know it) by `examiner` (added when new), in one transaction: the device, the examiner and
+  // the calibration with its readings are stored together or not at all. `c`'s deviceId and
+  // examinerId are set from them.
+  WriteResult addCalibrationOf(const QString& serial, const QString& profile,
+                               const QString& examiner, Calibration c);
   std::optional<Calibration> calibration(qint64 id);
   std::vector<Calibration> calibrationsOfDevice(qint64 deviceId);
   // The calibration in use for a device: its newest (latest calibratedAt, then highest id).
