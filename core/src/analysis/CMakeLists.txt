@@ -11,6 +11,10 @@ target_sources(turmell_analysis PRIVATE
   CircleFit.cpp
   TwoAxisModel.cpp
   AxisFit.cpp
+  AxisFitParts.h
+  AxisFitParts.cpp
+  CircleMethod.cpp
+  PoeMethod.cpp
   Identifiability.h
   Identifiability.cpp
   PoeBootstrap.h
