@@ -10,7 +10,7 @@ target_include_directories(turmell_ui
 
 # The rooms the views use (cmake/TurmellLayering.cmake); the report's document is shown in the
 # report view and carries the translation.
-set(TURMELL_UI_USES io geometry kinematics device acquisition analysis storage model report)
+set(TURMELL_UI_USES io geometry kinematics device acquisition analysis storage model session report)
 turmell_check_uses(ui ${TURMELL_UI_USES})
 list(TRANSFORM TURMELL_UI_USES PREPEND Turmell::)
 target_link_libraries(turmell_ui
@@ -47,6 +47,12 @@ target_sources(turmell_ui PRIVATE
   include/turmell/ui/ViewState.h
   src/AppSettings.cpp
   src/CalibrationWizard.cpp
+  src/CalibrationIntroPage.h
+  src/CalibrationWirePage.h
+  src/CalibrationImuPage.h
+  src/CalibrationVerifyPage.h
+  src/CalibrationSummaryPage.h
+  src/WizardParts.h
   src/CaptureView.cpp
   src/ClinicalBarDelegate.cpp
   src/ClinicalBarDelegate.h

@@ -56,6 +56,16 @@ QValueAxis* axisOf(QChart* chart, Qt::Orientation o) {
   return axes.isEmpty() ? nullptr : qobject_cast<QValueAxis*>(axes.first());
 }
 
+// The wizards' and the results' vectors: components separated by ", ", or by "; " where the
+// decimal separator is a comma (Spanish), so that "(1,5; -2,0; 3,5)" reads as three numbers.
+TEST(FormatVector, SeparatesComponentsUnambiguouslyInEveryLocale) {
+  const Eigen::Vector3d v(1.5, -2.0, 3.26);
+  EXPECT_EQ(formatVector(v, 1, QLocale(QLocale::English)), "(1.5, -2.0, 3.3)");
+  EXPECT_EQ(formatVector(v, 2, QLocale(QLocale::Spanish, QLocale::Spain)), "(1,50; -2,00; 3,26)");
+  EXPECT_EQ(formatVector(Eigen::Vector3d(-0.01, 0.0, 0.04), 1, QLocale(QLocale::English)),
+            "(0.0, 0.0, 0.0)");
+}
+
 TEST(NiceTickStep, IsOneTwoOrFiveTimesAPowerOfTen) {
   for (const double span : {33.0, 37.4, 10.0, 11.0, 0.07, 0.55, 2500.0, 7.3, 1.0}) {
     const double step = niceTickStep(span, 5);

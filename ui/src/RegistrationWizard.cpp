@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "SteadyReadingPage.h"
+#include "WizardParts.h"
 #include "turmell/kinematics/AnkleModel.h"
 #include "turmell/ui/NumberFormat.h"
 #include "turmell/ui/PlatformView.h"
@@ -22,27 +23,6 @@ namespace turmell::ui {
 namespace {
 
 QString num(double v, int decimals = 1) { return formatNumber(v, decimals); }
-
-QString vec(const Eigen::Vector3d& v, int decimals = 1) {
-  // A decimal comma (Spanish) would make "(1,5, 2,0, 3,5)" ambiguous: then ";" separates.
-  const QString sep =
-      QLocale().decimalPoint() == QLatin1String(",") ? QStringLiteral("; ") : QStringLiteral(", ");
-  return QStringLiteral("(%1%4%2%4%3)")
-      .arg(num(v.x(), decimals), num(v.y(), decimals), num(v.z(), decimals), sep);
-}
-
-QLabel* wrapped(const QString& text, QWidget* parent) {
-  auto* l = new QLabel(text, parent);
-  l->setWordWrap(true);
-  return l;
-}
-
-QTableWidgetItem* cell(const QString& text) {
-  auto* item = new QTableWidgetItem(text);
-  item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled);
-  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-  return item;
-}
 
 // The wires of module A, in profile order.
 std::vector<int> moduleAWires(const device::DeviceProfile& profile) {
@@ -65,7 +45,7 @@ class RegistrationIntroPage : public QWizardPage {
         RegistrationWizard::tr("The malleoli give the first estimate of the ankle axes "
                                "and the sagittal plane."));
     auto* layout = new QVBoxLayout(this);
-    layout->addWidget(wrapped(
+    layout->addWidget(wizard::wrapped(
         RegistrationWizard::tr(
             "<ol><li>Fix the shank to the base and the foot to the platform with the straps."
             "</li><li>Detach the reference point from module A's apex: module A's three wires "
@@ -77,11 +57,12 @@ class RegistrationIntroPage : public QWizardPage {
         this));
     auto* picture = new TipPlacementPicture(TipPlacementPicture::Target::Both, this);
     layout->addWidget(picture, 0, Qt::AlignHCenter);
-    layout->addWidget(wrapped(picture->caption(), this));
+    layout->addWidget(wizard::wrapped(picture->caption(), this));
     if (wizard->source().simulated()) {
-      layout->addWidget(wrapped(RegistrationWizard::tr("Simulated device: the wizard places the "
-                                                       "simulated reference tip for you."),
-                                this));
+      layout->addWidget(
+          wizard::wrapped(RegistrationWizard::tr("Simulated device: the wizard places the "
+                                                 "simulated reference tip for you."),
+                          this));
     }
     layout->addStretch(1);
   }
@@ -110,19 +91,19 @@ class RegistrationTipPage : public SteadyReadingPage {
         QStringLiteral("recordTip"));
     m_redo = actionButton(RegistrationWizard::tr("Re&do"), QStringLiteral("redoTip"));
     m_steady = addSteadyRow(layout, QStringLiteral("tipSteady"), {m_record, m_redo});
-    m_point = wrapped(QString(), this);
+    m_point = wizard::wrapped(QString(), this);
     m_point->setObjectName(QStringLiteral("tipPoint"));
     QFont big = m_point->font();
     big.setPointSizeF(big.pointSizeF() * 1.2);
     m_point->setFont(big);
     layout->addWidget(m_point);
-    m_status = wrapped(QString(), this);
+    m_status = wizard::wrapped(QString(), this);
     m_status->setObjectName(QStringLiteral("tipStatus"));
     layout->addWidget(m_status);
     auto* picture = new TipPlacementPicture(
         medial ? TipPlacementPicture::Target::Medial : TipPlacementPicture::Target::Lateral, this);
     layout->addWidget(picture, 0, Qt::AlignHCenter);
-    auto* caption = wrapped(picture->caption(), this);
+    auto* caption = wizard::wrapped(picture->caption(), this);
     caption->setAlignment(Qt::AlignHCenter);
     layout->addWidget(caption);
     layout->addStretch(1);
@@ -248,8 +229,8 @@ class RegistrationTipPage : public SteadyReadingPage {
       m_status->setStyleSheet(QString::fromLatin1(kBad));
       return;
     }
-    m_point->setText(
-        RegistrationWizard::tr("%1 = %2 mm (base frame)").arg(name, vec(t->tip_base_mm)));
+    m_point->setText(RegistrationWizard::tr("%1 = %2 mm (base frame)")
+                         .arg(name, formatVector(t->tip_base_mm, 1)));
     if (m_medial) {
       m_status->setText(RegistrationWizard::tr("Recorded."));
       m_status->setStyleSheet(QString::fromLatin1(kOk));
@@ -302,7 +283,7 @@ class RegistrationAttachmentPage : public SteadyReadingPage {
     m_table->verticalHeader()->setVisible(false);
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     layout->addWidget(m_table, 1);
-    m_status = wrapped(QString(), this);
+    m_status = wizard::wrapped(QString(), this);
     m_status->setObjectName(QStringLiteral("attachStatus"));
     layout->addWidget(m_status);
     connect(m_check, &QPushButton::clicked, this, [this] { check(); });
@@ -329,8 +310,9 @@ class RegistrationAttachmentPage : public SteadyReadingPage {
     const analysis::AttachmentCheck& a = *m_outcome.attachment;
     m_table->setRowCount(device::kSensorCount);
     for (int i = 0; i < device::kSensorCount; ++i) {
-      m_table->setItem(i, 0, cell(m_wizard->profile().sensors[std::size_t(i)].id));
-      auto* r = cell(a.poseOk ? num(a.residuals_mm[std::size_t(i)], 2) : QStringLiteral("—"));
+      m_table->setItem(i, 0, wizard::cell(m_wizard->profile().sensors[std::size_t(i)].id));
+      auto* r =
+          wizard::cell(a.poseOk ? num(a.residuals_mm[std::size_t(i)], 2) : QStringLiteral("—"));
       if (a.poseOk && std::abs(a.residuals_mm[std::size_t(i)]) > a.tolerance_mm) {
         r->setForeground(QColor(0xb7, 0x1c, 0x1c));
       }
@@ -372,11 +354,11 @@ class RegistrationResultPage : public QWizardPage {
                                "captured trials refines them."));
     auto* layout = new QHBoxLayout(this);
     auto* left = new QVBoxLayout;
-    m_text = wrapped(QString(), this);
+    m_text = wizard::wrapped(QString(), this);
     m_text->setObjectName(QStringLiteral("registrationResult"));
     m_text->setTextInteractionFlags(Qt::TextSelectableByMouse);
     left->addWidget(m_text);
-    m_error = wrapped(QString(), this);
+    m_error = wizard::wrapped(QString(), this);
     m_error->setObjectName(QStringLiteral("storeError"));
     m_error->setStyleSheet(QString::fromLatin1(kBad));
     left->addWidget(m_error);
@@ -408,10 +390,12 @@ class RegistrationResultPage : public QWizardPage {
                         "<tr><td><b>ST</b> direction (model)</td><td>%8</td></tr>"
                         "<tr><td>Sagittal plane</td><td>through %9 mm, normal %10</td></tr>"
                         "<tr><td>Malleoli apart</td><td>%11 mm</td></tr></table>")
-                        .arg(vec(r.mmp_base_mm), vec(r.mlp_base_mm), vec(e.M1), vec(e.M2),
-                             vec(e.r1), vec(m_outcome.tcInitial->direction, 3), vec(e.r2),
-                             vec(m_outcome.stInitial->direction, 3), vec(r.sagittalPoint_base_mm))
-                        .arg(vec(r.sagittalNormal_base, 3), num(r.malleolarDistance_mm)));
+                        .arg(formatVector(r.mmp_base_mm, 1), formatVector(r.mlp_base_mm, 1),
+                             formatVector(e.M1, 1), formatVector(e.M2, 1), formatVector(e.r1, 1),
+                             formatVector(m_outcome.tcInitial->direction, 3), formatVector(e.r2, 1),
+                             formatVector(m_outcome.stInitial->direction, 3),
+                             formatVector(r.sagittalPoint_base_mm, 1))
+                        .arg(formatVector(r.sagittalNormal_base, 3), num(r.malleolarDistance_mm)));
 
     PlatformViewState s = RegistrationWizard::baseViewState(m_wizard->profile());
     if (m_outcome.attachment && m_outcome.attachment->poseOk) {

@@ -29,12 +29,6 @@ namespace turmell::ui {
 
 namespace {
 
-QString vec(const Eigen::Vector3d& v, int decimals) {
-  return QStringLiteral("(%1, %2, %3)")
-      .arg(formatNumber(v.x(), decimals), formatNumber(v.y(), decimals),
-           formatNumber(v.z(), decimals));
-}
-
 QString methodName(const QString& method) {
   return method == QLatin1String("circles") ? ResultsView::tr("circle method")
                                             : ResultsView::tr("two-axis PoE fit");
@@ -437,8 +431,8 @@ void ResultsView::fillAxes() {
   for (int c = 0; c < static_cast<int>(columns.size()); ++c) {
     const AxisResult& a = *columns[std::size_t(c)].axis;
     m_axes->setHorizontalHeaderItem(c, readOnlyItem(columns[std::size_t(c)].name));
-    m_axes->setItem(0, c, readOnlyItem(vec(a.direction, 3)));
-    m_axes->setItem(1, c, readOnlyItem(vec(a.sagittalPoint_mm, 1)));
+    m_axes->setItem(0, c, readOnlyItem(formatVector(a.direction, 3)));
+    m_axes->setItem(1, c, readOnlyItem(formatVector(a.sagittalPoint_mm, 1)));
     m_axes->setItem(2, c, readOnlyItem(tr("%1°").arg(formatNumber(a.directionCi95_deg, 1))));
     m_axes->setItem(3, c, readOnlyItem(tr("%1 mm").arg(formatNumber(a.pointCi95_mm, 1))));
     auto* ident = readOnlyItem(a.identifiable ? tr("yes") : tr("NO — not reliable"));
@@ -452,7 +446,7 @@ void ResultsView::fillAxes() {
     m_axes->setItem(4, c, ident);
     // The Plücker coordinates are (ω : m) with ω the direction above; the moment alone keeps
     // the column as narrow as the others (the report prints them the same way).
-    m_axes->setItem(5, c, readOnlyItem(vec(a.plucker.tail<3>(), 1)));
+    m_axes->setItem(5, c, readOnlyItem(formatVector(a.plucker.tail<3>(), 1)));
   }
   m_axes->resizeColumnsToContents();
   fitTableHeight(m_axes);
@@ -495,9 +489,10 @@ void ResultsView::fillMethods() {
     // An axis is a line: ω and −ω are the same axis.
     const double cosine =
         std::clamp(std::abs(x.direction.normalized().dot(y.direction.normalized())), 0.0, 1.0);
-    addRow(tr("%1 direction").arg(axis), vec(x.direction, 3), vec(y.direction, 3),
+    addRow(tr("%1 direction").arg(axis), formatVector(x.direction, 3), formatVector(y.direction, 3),
            tr("%1°").arg(formatNumber(std::acos(cosine) * 180.0 / M_PI, 1)));
-    addRow(tr("%1 point (mm)").arg(axis), vec(x.sagittalPoint_mm, 1), vec(y.sagittalPoint_mm, 1),
+    addRow(tr("%1 point (mm)").arg(axis), formatVector(x.sagittalPoint_mm, 1),
+           formatVector(y.sagittalPoint_mm, 1),
            tr("%1 mm").arg(formatNumber((x.sagittalPoint_mm - y.sagittalPoint_mm).norm(), 1)));
     addRow(tr("%1 identifiable").arg(axis), x.identifiable ? tr("yes") : tr("NO — not reliable"),
            y.identifiable ? tr("yes") : tr("NO — not reliable"), tr("—"));

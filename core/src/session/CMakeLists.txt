@@ -14,6 +14,8 @@ target_sources(turmell_session PRIVATE
   ${PROJECT_SOURCE_DIR}/core/include/turmell/session/TrialKinds.h
   TrialKinds.cpp
   DeviceCalibration.cpp
+  ${PROJECT_SOURCE_DIR}/core/include/turmell/session/CalibrationProcedure.h
+  CalibrationProcedure.cpp
   SessionWorkspace.cpp
   ${PROJECT_SOURCE_DIR}/core/include/turmell/session/PatientProgress.h
   PatientProgress.cpp)

@@ -10,25 +10,14 @@
 
 #include "turmell/device/DeviceProfile.h"
 #include "turmell/device/SensorCalibration.h"
+#include "turmell/session/CalibrationProcedure.h"
 #include "turmell/storage/ClinicalRecords.h"
 #include "turmell/ui/CalibrationSource.h"
 
 namespace turmell::ui {
 
-// Everything a finished calibration consists of: per wire the recorded points and their fit
-// (eq. 41), both IMU rest checks (gravity, tilt, gyro biases), the verification at the home pose
-// (paper Table 3), who calibrated which device when, and the profile with the new calibration.
-struct CalibrationOutcome {
-  std::array<std::vector<device::CalibrationPoint>, device::kSensorCount> points;
-  std::array<std::optional<device::SensorCalibrationFit>, device::kSensorCount> fits;
-  std::array<std::optional<device::ImuCheck>, 2> imu;  // 0: base IMU1, 1: platform IMU2
-  std::optional<device::HomeVerification> verification;
-  device::DeviceProfile calibratedProfile;
-  QString examiner;
-  QString deviceSerial;
-  QDateTime calibratedAt;    // UTC
-  qint64 calibrationId = 0;  // once stored
-};
+// The finished calibration (session/CalibrationProcedure.h), kept by the core in one transaction.
+using CalibrationOutcome = session::CalibrationOutcome;
 
 // The guided sensor calibration (paper §2.5, eq. 41, Tables 2–3) as a QWizard a physiotherapist
 // can follow: an introduction, one page per wire (pull it to each gauge length, record the
@@ -68,7 +57,7 @@ class CalibrationWizard : public QWizard {
   const device::DeviceProfile& profile() const { return m_profile; }
 
  signals:
-  void calibrationStored(const turmell::ui::CalibrationOutcome& outcome);
+  void calibrationStored(const turmell::session::CalibrationOutcome& outcome);
 
  private:
   friend class CalibrationSummaryPage;
@@ -82,4 +71,4 @@ class CalibrationWizard : public QWizard {
 
 }  // namespace turmell::ui
 
-Q_DECLARE_METATYPE(turmell::ui::CalibrationOutcome)
+Q_DECLARE_METATYPE(turmell::session::CalibrationOutcome)

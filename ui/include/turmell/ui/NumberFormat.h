@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <QDateTime>
 #include <QLocale>
 #include <QString>
@@ -19,6 +20,17 @@ inline QString formatNumber(double value, int decimals, const QLocale& locale = 
   const QString minus = locale.negativeSign();
   if (text.startsWith(minus) && text.mid(minus.size()) == zero) return zero;
   return text;
+}
+
+// A vector "(x, y, z)" with `decimals` places. With a decimal comma (Spanish) "(1,5, 2,0, 3,5)"
+// would be ambiguous: the components are then separated by "; ".
+inline QString formatVector(const Eigen::Vector3d& v, int decimals,
+                            const QLocale& locale = QLocale()) {
+  const QString sep =
+      locale.decimalPoint() == QLatin1String(",") ? QStringLiteral("; ") : QStringLiteral(", ");
+  return QStringLiteral("(%1%4%2%4%3)")
+      .arg(formatNumber(v.x(), decimals, locale), formatNumber(v.y(), decimals, locale),
+           formatNumber(v.z(), decimals, locale), sep);
 }
 
 // A stored instant (UTC or any time spec) in the user's local time, in the locale's short
