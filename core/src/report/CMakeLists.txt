@@ -26,6 +26,8 @@ target_sources(turmell_report PRIVATE
   ReportCharts.cpp
   ReportData.cpp
   ReportDocument.cpp
+  ReportSections.h
+  ReportTrials.cpp
   ReportExport.cpp
   ReportHtml.cpp
   ReportHtml.h

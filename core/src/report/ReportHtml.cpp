@@ -84,6 +84,18 @@ QString sideName(const ReportText& t, storage::Side s) {
                                   : t(QT_TRANSLATE_NOOP("Report", "right ankle"));
 }
 
+QString kindName(const ReportText& t, storage::TrialKind k) {
+  switch (k) {
+    case storage::TrialKind::Flexion:
+      return t(QT_TRANSLATE_NOOP("Report", "flexion"));
+    case storage::TrialKind::Inversion:
+      return t(QT_TRANSLATE_NOOP("Report", "inversion"));
+    case storage::TrialKind::Neutral:
+      break;
+  }
+  return t(QT_TRANSLATE_NOOP("Report", "neutral"));
+}
+
 QString quantityName(const ReportText& t, analysis::ClinicalQuantity q) {
   using analysis::ClinicalQuantity;
   switch (q) {

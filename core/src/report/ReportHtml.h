@@ -34,7 +34,8 @@ QString pm(const QString& s);  // "± s", or "—"
 // "12.3° ± 0.4°", "12.3° ± —" or "—"; `signedValue` writes "+" before a positive value.
 QString valueCell(const ReportText& t, const analysis::ClinicalValue& v, bool signedValue = false);
 
-QString sideName(const ReportText& t, storage::Side s);  // "right ankle"
+QString sideName(const ReportText& t, storage::Side s);       // "right ankle"
+QString kindName(const ReportText& t, storage::TrialKind k);  // "flexion"
 // The clinical name of a quantity ("Dorsiflexion", "TC axis angle to the shank axis", ...) and a
 // short one for the charts ("TC to shank").
 QString quantityName(const ReportText& t, analysis::ClinicalQuantity q);
