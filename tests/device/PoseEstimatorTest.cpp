@@ -11,6 +11,7 @@
 #include "DeviceTestUtil.h"
 #include "EigenMatchers.h"
 #include "FiniteDifference.h"
+#include "device/WireResiduals.h"
 #include "turmell/device/Conditioning.h"
 
 namespace turmell::device {
@@ -26,6 +27,49 @@ Eigen::Matrix<double, 6, 1> poseError(const Eigen::Isometry3d& estimate,
   d.head<3>() = aa.axis() * aa.angle();
   d.tail<3>() = estimate.translation() - truth.translation();
   return d;
+}
+
+// The estimator's analytic Jacobian (device/WireResiduals.h) against central differences of its
+// own residuals, at the identity chart point ω = 0, at small and at large ω (up to 0.8 rad, far
+// beyond a solver step), with one wire left out.
+TEST(PoseEstimator, TheWireResidualsJacobianMatchesCentralDifferences) {
+  const DeviceProfile& p = defaultDeviceProfile();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    const Eigen::Isometry3d T0 = test::randomPoseNearHome(p, rng);
+    detail::WireResiduals f;
+    const WireLengths l = p.lengthsAt(test::randomPoseNearHome(p, rng));
+    for (int k = 0; k < kSensorCount; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      f.q_rotated[i] = T0.linear() * p.vertex_platform(p.sensors[i].vertex);
+      f.anchor[i] = p.sensors[i].anchor_base_mm;
+      f.length[i] = l[i];
+    }
+    f.without = trial % 8 == 7 ? trial % kSensorCount : -1;
+    Eigen::Matrix<double, 6, 1> x;
+    const double scale = trial == 0 ? 0.0 : (trial < 20 ? 1e-3 : 0.8);
+    x << scale * unit(rng), scale * unit(rng), scale * unit(rng), T0.translation();
+    x.head<3>() = x.head<3>().norm() > 0.8 ? Eigen::Vector3d(x.head<3>().normalized() * 0.8)
+                                           : Eigen::Vector3d(x.head<3>());
+    Eigen::Matrix<double, kSensorCount, 1> r;
+    Eigen::Matrix<double, kSensorCount, 6> J;
+    ASSERT_TRUE(f(x.data(), r.data(), J.data()));
+    const auto residuals = [&](const Eigen::VectorXd& y) {
+      Eigen::Matrix<double, kSensorCount, 1> out;
+      f(y.data(), out.data(), nullptr);
+      return Eigen::VectorXd(out);
+    };
+    const Eigen::MatrixXd numeric = test::centralDifferenceJacobian(residuals, x, 1e-6);
+    EXPECT_LT((J - numeric).cwiseAbs().maxCoeff(), 1e-5 * std::max(1.0, numeric.norm()))
+        << "trial " << trial << "\n"
+        << J << "\n"
+        << numeric;
+    if (f.without >= 0) {
+      EXPECT_EQ(r[f.without], 0.0);
+      EXPECT_TRUE(J.row(f.without).isZero());
+    }
+  }
 }
 
 TEST(PoseEstimator, RecoversRandomPosesExactly) {

@@ -19,6 +19,7 @@ target_sources(turmell_device PRIVATE
   Trilateration.cpp
   PoseGeometry.cpp
   PoseEstimator.cpp
+  WireResiduals.h
   Conditioning.cpp
   NoiseStudy.cpp
   SensorCalibration.cpp

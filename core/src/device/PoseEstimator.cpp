@@ -1,46 +1,19 @@
 // The one Ceres translation unit of the device area.
 #include "turmell/device/PoseEstimator.h"
 
-#include <ceres/rotation.h>
 #include <ceres/tiny_solver.h>
-#include <ceres/tiny_solver_autodiff_function.h>
 
 #include <cassert>
 #include <cmath>
 
+#include "device/WireResiduals.h"
+
 namespace turmell::device {
 namespace {
 
-// Residual of wire k: the distance from its anchor to the vertex it pulls, minus the measured
-// length. A difference of distances (not of squared distances) so that each residual is in mm
-// and wires of different length weigh alike, matching a wire noise that does not grow with
-// length. Parameters x = (ω, t): the pose is (Exp(ω)·R0, t), R0 the starting rotation, so ω stays
-// small and the angle-axis chart is far from its singularity at π.
-struct WireResiduals {
-  std::array<Eigen::Vector3d, kSensorCount> q_rotated;  // R0 · q_k
-  std::array<Eigen::Vector3d, kSensorCount> anchor;
-  WireLengths length{};
-  int without = -1;  // a wire left out: residual 0 whatever the pose
-
-  template <typename T>
-  bool operator()(const T* x, T* residual) const {
-    for (int k = 0; k < kSensorCount; ++k) {
-      const auto i = static_cast<std::size_t>(k);
-      const T q[3] = {T(q_rotated[i].x()), T(q_rotated[i].y()), T(q_rotated[i].z())};
-      T p[3];
-      ceres::AngleAxisRotatePoint(x, q, p);
-      const T dx = p[0] + x[3] - T(anchor[i].x());
-      const T dy = p[1] + x[4] - T(anchor[i].y());
-      const T dz = p[2] + x[5] - T(anchor[i].z());
-      residual[k] = k == without ? T(0.0) : sqrt(dx * dx + dy * dy + dz * dz) - T(length[i]);
-    }
-    return true;
-  }
-};
-
 constexpr double kStartTangentTolerance_mm = 5.0;
 
-using WireFunction = ceres::TinySolverAutoDiffFunction<WireResiduals, kSensorCount, 6>;
+using WireFunction = detail::WireResiduals;
 
 }  // namespace
 
@@ -96,7 +69,7 @@ PoseEstimate PoseEstimator::estimate(const WireLengths& l, const PoseOptions& op
     }
   }
 
-  WireResiduals residuals;
+  detail::WireResiduals residuals;
   const Eigen::Matrix3d R0 = start.linear();
   for (int k = 0; k < kSensorCount; ++k) {
     const auto i = static_cast<std::size_t>(k);
@@ -106,7 +79,7 @@ PoseEstimate PoseEstimator::estimate(const WireLengths& l, const PoseOptions& op
     residuals.length[i] = k == without ? 0.0 : l[i];
   }
   residuals.without = without;
-  const WireFunction function(residuals);
+  const WireFunction& function = residuals;
   ceres::TinySolver<WireFunction> solver;
   solver.options.max_num_iterations = options.maxIterations;
   solver.options.gradient_tolerance = 1e-12;
