@@ -32,6 +32,18 @@ set_tests_properties(architecture_layering_refuses_a_wrong_way_use PROPERTIES
   PASS_REGULAR_EXPRESSION
   "Room 'storage' \\(layer 3\\) may not use 'session' \\(layer 4\\)")
 
+# No source file of core/, ui/ or app/ over 600 lines; and the check refuses a longer one (the
+# private-header fixture's 4-line file against a limit of 3).
+add_test(NAME architecture_files_are_short
+         COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P "${PROJECT_SOURCE_DIR}/cmake/CheckFileLength.cmake")
+add_test(NAME architecture_files_are_short_refuses_a_long_file
+         COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/private-header"
+                 -DMAX_LINES=3 -P "${PROJECT_SOURCE_DIR}/cmake/CheckFileLength.cmake")
+set_tests_properties(architecture_files_are_short_refuses_a_long_file PROPERTIES
+  PASS_REGULAR_EXPRESSION "core/src/session/PrivateHeader.cpp: 4 lines")
+
 set_tests_properties(architecture_layering architecture_layering_refuses_a_wrong_way_include
   architecture_layering_refuses_a_private_header architecture_layering_refuses_a_wrong_way_use
+  architecture_files_are_short architecture_files_are_short_refuses_a_long_file
   PROPERTIES TIMEOUT 120 LABELS architecture)
