@@ -1,7 +1,6 @@
 #include "turmell/storage/ClinicalRecords.h"
 
 #include <QSqlQuery>
-#include <functional>
 
 #include "RecordRows.h"
 #include "SqlUtil.h"
@@ -34,35 +33,29 @@ bool insertDevice(QSqlDatabase& db, const QString& serial, const QString& profil
   return false;
 }
 
-// The id of the row of `table` whose `column` is `value`, inserted by `insert` when there is
-// none. Looked up in the same transaction as the insert.
-bool findOrInsert(QSqlDatabase& db, const char* table, const char* column, const QString& value,
-                  const std::function<bool(qint64*, QString*)>& insert, qint64* id,
-                  QString* error) {
+// The id of the row of `table` whose `column` is `value` in *id, 0 when there is none; false
+// (with `error`) when the query fails.
+bool findId(QSqlDatabase& db, const char* table, const char* column, const QString& value,
+            qint64* id, QString* error) {
   QSqlQuery q(db);
   q.prepare(QStringLiteral("SELECT id FROM %1 WHERE %2 = ?")
                 .arg(QLatin1String(table), QLatin1String(column)));
   q.addBindValue(value);
   if (!sql::execPrepared(q, error)) return false;
-  if (q.next()) {
-    *id = q.value(0).toLongLong();
-    return true;
-  }
-  return insert(id, error);
+  *id = q.next() ? q.value(0).toLongLong() : 0;
+  return true;
 }
 
+// Found, else inserted, in the caller's transaction.
 bool findOrInsertExaminer(QSqlDatabase& db, const QString& name, qint64* id, QString* error) {
-  return findOrInsert(
-      db, "examiners", "name", name,
-      [&](qint64* newId, QString* e) { return insertExaminer(db, name, newId, e); }, id, error);
+  if (!findId(db, "examiners", "name", name, id, error)) return false;
+  return *id > 0 || insertExaminer(db, name, id, error);
 }
 
 bool findOrInsertDevice(QSqlDatabase& db, const QString& serial, const QString& profile, qint64* id,
                         QString* error) {
-  return findOrInsert(
-      db, "devices", "serial", serial,
-      [&](qint64* newId, QString* e) { return insertDevice(db, serial, profile, newId, e); }, id,
-      error);
+  if (!findId(db, "devices", "serial", serial, id, error)) return false;
+  return *id > 0 || insertDevice(db, serial, profile, id, error);
 }
 
 // A calibration with its sensors, readings and IMU checks.
@@ -148,8 +141,9 @@ WriteResult ClinicalRecords::ensureExaminer(const QString& name) {
   if (trimmed.isEmpty()) return {0, QStringLiteral("the examiner's name must not be empty")};
   // Found by a read when there (no write transaction: a read-only file can still be used),
   // else looked up again and added in one transaction.
-  for (const Examiner& e : examiners())
-    if (e.name == trimmed) return {e.id, {}};
+  if (qint64 id = 0;
+      findId(m_db.connection(), "examiners", "name", trimmed, &id, nullptr) && id > 0)
+    return {id, {}};
   m_db.write([&](QSqlDatabase& db,
                  QString* error) { return findOrInsertExaminer(db, trimmed, &r.id, error); },
              &r.error);
@@ -181,8 +175,9 @@ WriteResult ClinicalRecords::ensureDevice(const QString& serial, const QString& 
   WriteResult r;
   const QString trimmed = serial.trimmed();
   if (trimmed.isEmpty()) return {0, QStringLiteral("the device serial must not be empty")};
-  for (const Device& d : devices())
-    if (d.serial == trimmed) return {d.id, {}};
+  if (qint64 id = 0;
+      findId(m_db.connection(), "devices", "serial", trimmed, &id, nullptr) && id > 0)
+    return {id, {}};
   m_db.write([&](QSqlDatabase& db,
                  QString* error) { return findOrInsertDevice(db, trimmed, profile, &r.id, error); },
              &r.error);
